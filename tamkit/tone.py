@@ -1,0 +1,156 @@
+"""Tone of hatch images: sRGB code values, linear luminance and CIE 1976 lightness.
+
+A texture's tone is the mean of the light it reflects, so tamkit averages in linear light:
+8-bit sRGB code values are decoded to relative luminance ``Y`` (IEC 61966-2-1), averaged, and
+the mean is expressed as CIE 1976 lightness ``L*`` (CIE 15:2004).
+
+The conversions are written out here rather than called from colour-science at run time:
+importing ``colour`` costs about 1.3 s and 130 MB (it imports matplotlib), which is most of the
+generator's budget. ``tests/test_tone.py`` checks every function against colour-science
+(``colour.cctf_decoding(..., function="sRGB")``, ``colour.lightness(..., method="CIE 1976")``
+and ``colour.luminance(..., method="CIE 1976")``) on every 8-bit code and a dense ``L*`` grid.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+_EPSILON = 216 / 24389  # CIE 1976: (6/29)**3
+_KAPPA = 24389 / 27  # CIE 1976: (29/3)**3
+
+
+def srgb_decode(v: np.ndarray | float) -> np.ndarray:
+    """Decode sRGB-encoded values in [0, 1] to linear relative luminance in [0, 1].
+
+    Parameters
+    ----------
+    v : array_like
+        Non-linear sRGB values (code value / 255 for 8-bit images).
+
+    Returns
+    -------
+    numpy.ndarray
+        Linear values, float64.
+
+    Examples
+    --------
+    >>> float(srgb_decode(128 / 255))
+    0.21586050011389926
+    """
+    v = np.asarray(v, dtype=np.float64)
+    return np.where(v <= 0.04045, v / 12.92, ((v + 0.055) / 1.055) ** 2.4)
+
+
+def srgb_encode(y: np.ndarray | float) -> np.ndarray:
+    """Encode linear values in [0, 1] as non-linear sRGB values in [0, 1] (inverse of `srgb_decode`)."""
+    y = np.asarray(y, dtype=np.float64)
+    return np.where(y <= 0.0031308, y * 12.92, 1.055 * np.power(np.maximum(y, 0.0031308), 1 / 2.4) - 0.055)
+
+
+def lightness_from_luminance(y: np.ndarray | float) -> np.ndarray:
+    """CIE 1976 lightness ``L*`` (0–100) of relative luminance ``Y`` in [0, 1] (white point Y = 1)."""
+    y = np.asarray(y, dtype=np.float64)
+    return np.where(y > _EPSILON, 116 * np.cbrt(y) - 16, _KAPPA * y)
+
+
+def luminance_from_lightness(lightness: np.ndarray | float) -> np.ndarray:
+    """Relative luminance ``Y`` in [0, 1] of CIE 1976 lightness ``L*`` (inverse of `lightness_from_luminance`)."""
+    lightness = np.asarray(lightness, dtype=np.float64)
+    return np.where(lightness > _KAPPA * _EPSILON, ((lightness + 16) / 116) ** 3, lightness / _KAPPA)
+
+
+#: Linear luminance of every 8-bit code value, ``CODE_TO_Y[c] = srgb_decode(c / 255)``.
+CODE_TO_Y: np.ndarray = srgb_decode(np.arange(256) / 255.0)
+
+# Linear luminance at the midpoints between consecutive code values: the rounding thresholds of
+# `quantize`, so that a linear value is given the code whose sRGB value is nearest to its own.
+_CODE_THRESHOLDS: np.ndarray = srgb_decode((np.arange(255) + 0.5) / 255.0)
+
+
+def quantize(y: np.ndarray) -> np.ndarray:
+    """8-bit sRGB code values of linear luminance, rounded to nearest in sRGB code space.
+
+    Parameters
+    ----------
+    y : numpy.ndarray
+        Linear relative luminance in [0, 1].
+
+    Returns
+    -------
+    numpy.ndarray
+        ``uint8`` array of the same shape; equal to ``round(255 * srgb_encode(y))``.
+    """
+    return np.searchsorted(_CODE_THRESHOLDS, y, side="right").astype(np.uint8)
+
+
+def luminance_of_image(image: np.ndarray) -> np.ndarray:
+    """Linear relative luminance of an 8/16-bit grey or RGB(A) image, per pixel (float64).
+
+    RGB is decoded per channel and combined with the Rec. 709 / sRGB luminance weights
+    (0.2126, 0.7152, 0.0722); alpha is ignored. Channel order is RGB.
+    """
+    if image.dtype == np.uint8:
+        lin = CODE_TO_Y[image]
+    else:
+        lin = srgb_decode(image.astype(np.float64) / float(np.iinfo(image.dtype).max))
+    if lin.ndim == 3:
+        lin = lin[..., :3] @ np.array([0.2126, 0.7152, 0.0722])
+    return lin
+
+
+def code_of_image(image: np.ndarray) -> np.ndarray:
+    """Grey code value in [0, 1] per pixel: the image itself for grey, the luma code for RGB(A)."""
+    scale = float(np.iinfo(image.dtype).max)
+    v = image.astype(np.float64) / scale
+    if v.ndim == 3:
+        v = v[..., :3] @ np.array([0.2126, 0.7152, 0.0722])
+    return v
+
+
+@dataclass(frozen=True)
+class Tone:
+    """Measured tone of one image.
+
+    Attributes
+    ----------
+    mean_code : float
+        Mean grey code value / 255 (what a gamma-space shader blends).
+    mean_Y : float
+        Mean linear relative luminance (what mip filtering and distance preserve).
+    L : float
+        CIE 1976 lightness of ``mean_Y``.
+    """
+
+    mean_code: float
+    mean_Y: float
+    L: float
+
+
+def measure_tone(image: np.ndarray) -> Tone:
+    """Measure the tone of an image in linear light.
+
+    Parameters
+    ----------
+    image : numpy.ndarray
+        8-bit or 16-bit grey (H, W) or RGB(A) (H, W, 3|4) image, RGB channel order.
+
+    Returns
+    -------
+    Tone
+
+    Examples
+    --------
+    A 50 % black/white checkerboard is much lighter than uniform grey 128:
+
+    >>> board = (np.indices((4, 4)).sum(0) % 2 * 255).astype(np.uint8)
+    >>> round(measure_tone(board).L, 2), round(measure_tone(np.full((4, 4), 128, np.uint8)).L, 2)
+    (76.07, 53.59)
+    """
+    mean_y = float(luminance_of_image(image).mean())
+    return Tone(
+        mean_code=float(code_of_image(image).mean()),
+        mean_Y=mean_y,
+        L=float(lightness_from_luminance(mean_y)),
+    )
