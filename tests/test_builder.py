@@ -1,0 +1,128 @@
+import numpy as np
+import pytest
+
+from tamkit.analysis import random_placement, uniformity
+from tamkit.builder import ToneUnreachableError, area_average, build_tam, candidate_count
+from tamkit.config import make_config
+from tamkit.strokes import STROKE_FIELDS, render_strokes
+from tamkit.tone import CODE_TO_Y, measure_tone, quantize
+
+COL = {n: i for i, n in enumerate(STROKE_FIELDS)}
+TAMS = ["small_tam", "ink_tam"]
+
+
+@pytest.mark.parametrize("name", TAMS)
+def test_every_level_down_to_one_pixel(name, request):
+    tam = request.getfixturevalue(name)
+    n = tam.config.size
+    for levels in tam.images:
+        assert [img.shape for img in levels] == [(n >> j, n >> j) for j in range(n.bit_length())]
+        assert all(img.dtype == np.uint8 for img in levels)
+
+
+@pytest.mark.parametrize("name", TAMS)
+def test_tone_within_half_an_l_star_at_every_level(name, request):
+    # measured from the 8-bit pixels, not from the builder's bookkeeping
+    tam = request.getfixturevalue(name)
+    for k, levels in enumerate(tam.images):
+        for j, img in enumerate(levels):
+            err = measure_tone(img).L - tam.config.ladder[k]
+            assert abs(err) <= 0.5, f"tone {k} level {j}: error {err:+.3f} L*"
+
+
+@pytest.mark.parametrize("name", TAMS)
+def test_tone_nesting_pixelwise(name, request):
+    tam = request.getfixturevalue(name)
+    for k in range(tam.config.tones - 1):
+        for j, (light, dark) in enumerate(zip(tam.images[k], tam.images[k + 1], strict=True)):
+            assert (dark <= light).all(), f"tones {k}->{k + 1} level {j}"
+
+
+@pytest.mark.parametrize("name", TAMS)
+def test_strokes_table_reproduces_every_stroke_level_exactly(name, request):
+    tam = request.getfixturevalue(name)
+    s = tam.strokes
+    for k in range(tam.config.tones):
+        for j in range(tam.stroke_levels):
+            mine = s[(s[:, COL["tone"]] <= k) & (s[:, COL["level"]] >= j)]
+            assert np.array_equal(quantize(render_strokes(mine, tam.config.size >> j)), tam.images[k][j])
+
+
+@pytest.mark.parametrize("name", TAMS)
+def test_coarse_strokes_are_in_every_finer_level(name, request):
+    # resolution nesting: the strokes of level j+1, drawn at level j's size, are all there
+    tam = request.getfixturevalue(name)
+    s = tam.strokes
+    for k in range(tam.config.tones):
+        for j in range(tam.stroke_levels - 1):
+            coarse = s[(s[:, COL["tone"]] <= k) & (s[:, COL["level"]] >= j + 1)]
+            only_coarse = quantize(render_strokes(coarse, tam.config.size >> j))
+            assert (tam.images[k][j] <= only_coarse).all()
+            assert len(coarse) < len(s[(s[:, COL["tone"]] <= k) & (s[:, COL["level"]] >= j)])
+
+
+def test_stroke_width_is_the_same_at_every_level(small_tam):
+    s = small_tam.strokes
+    w = s[:, COL["width"]]
+    style = small_tam.config.style
+    assert w.min() >= style.width * (1 - style.width_jitter) - 1e-9
+    assert w.max() <= style.width * (1 + style.width_jitter) + 1e-9
+    for lv in np.unique(s[:, COL["level"]]):
+        assert abs(np.median(w[s[:, COL["level"]] == lv]) - style.width) < 0.1
+
+
+def test_small_levels_are_linear_area_averages(small_tam):
+    for levels in small_tam.images:
+        for j in range(small_tam.stroke_levels, len(levels)):
+            finer = CODE_TO_Y[levels[j - 1]]
+            expected = quantize(area_average(finer.astype(np.float32)))
+            assert np.abs(levels[j].astype(int) - expected).max() <= 1
+
+
+def test_placement_is_more_even_than_random(small_tam):
+    s = small_tam.strokes
+    rand = random_placement(s, small_tam.config.size, small_tam.config.tones)
+    for k in range(small_tam.config.tones):
+        mine = uniformity(CODE_TO_Y[small_tam.images[k][0]])
+        assert mine < 0.6 * uniformity(rand[k]), f"tone {k}"
+
+
+def test_deterministic_by_seed():
+    cfg = make_config(size=32, seed=5)
+    a, b = build_tam(cfg), build_tam(cfg)
+    assert np.array_equal(a.strokes, b.strokes)
+    assert all(
+        np.array_equal(x, y) for la, lb in zip(a.images, b.images, strict=True) for x, y in zip(la, lb, strict=True)
+    )
+    c = build_tam(make_config(size=32, seed=6))
+    assert not np.array_equal(a.images[3][0], c.images[3][0])
+
+
+def test_direction_schedule_default():
+    tam = build_tam(make_config(size=32, tones=4))
+    s = tam.strokes
+    deg = np.degrees(s[:, COL["angle"]])
+    light = s[:, COL["tone"]] < 2
+    assert np.abs(deg[light]).max() <= 3.0 + 1e-9
+    assert np.abs(deg[s[:, COL["tone"]] == 2] - 90).max() <= 3.0 + 1e-9
+
+
+@pytest.mark.parametrize("size", [8, 16, 32])
+def test_wide_strokes_on_tiny_levels_neither_run_away_nor_overshoot(size):
+    # strokes wider than the small levels: the last stroke is cut to land on the target
+    cfg = make_config({"stroke": {"width": 6.0}, "min_stroke_size": 8}, size=size)
+    tam = build_tam(cfg)
+    for k, levels in enumerate(tam.images):
+        for img in levels:
+            assert abs(measure_tone(img).L - cfg.ladder[k]) <= 0.5
+
+
+def test_unreachable_target_is_reported():
+    cfg = make_config({"stroke": {"darkness": 0.05, "darkness_jitter": 0.0}}, size=16, ladder="60,1")
+    with pytest.raises(ToneUnreachableError, match="tone 1"):
+        build_tam(cfg)
+
+
+def test_candidate_schedule():
+    cfg = make_config({"candidates": [100, 10]}, size=32)
+    assert candidate_count(cfg, 0) == 100 and candidate_count(cfg, cfg.tones - 1) == 10
