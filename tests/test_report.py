@@ -1,0 +1,26 @@
+import re
+
+from tamkit.folder import hatch_set_of
+from tamkit.measure import measure_set
+from tamkit.report import CELL, contact_sheet, report_files
+
+
+def test_report_is_self_contained(small_tam):
+    hs = hatch_set_of(small_tam)
+    rep = measure_set(hs, "test")
+    files = report_files(rep, hs, "t")
+    page = files["report.html"].decode()
+    assert "<svg" in page and "data:image/png;base64," in page
+    assert not re.search(r"(src|href)=['\"](?!data:)", page)  # no external assets
+    assert "http://" not in page and "https://" not in page
+    assert page.count("<rect") >= 2 * 6 * 8  # error and drift heat maps, one cell per tone x level
+    assert files["report.json"].startswith(b"{")
+
+
+def test_contact_sheet_layout(small_tam):
+    hs = hatch_set_of(small_tam)
+    sheet = contact_sheet(hs)
+    assert sheet.shape == (22 + 8 * (CELL + 4), 96 + 6 * (CELL + 4))
+    # level 0 of tone 5 shown at native resolution: its crop equals the image's corner
+    x0, y0 = 96 + 5 * (CELL + 4), 22
+    assert (sheet[y0 : y0 + CELL, x0 : x0 + CELL] == small_tam.images[5][0][:CELL, :CELL]).all()
