@@ -1,0 +1,171 @@
+"""The ``tamkit`` command: parse arguments, call the library, print.
+
+User errors print one line (``tamkit: error: …``) and exit with status 2; nothing is written.
+Heavy modules are imported inside the commands, so ``tamkit --help`` starts quickly.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+import click
+
+from tamkit import __version__
+from tamkit.errors import UserError
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"], "max_content_width": 100})
+@click.version_option(__version__, prog_name="tamkit")
+def app() -> None:
+    """Author tonal art maps (hatch textures) and measure hatch sets."""
+
+
+def _progress_enabled(quiet: bool) -> bool:
+    return not quiet and sys.stderr.isatty()
+
+
+@app.command()
+@click.option(
+    "--out",
+    "-o",
+    type=click.Path(path_type=Path),
+    required=True,
+    help="Output folder (created; replaced if it is a tamkit set).",
+)
+@click.option(
+    "--config", type=click.Path(path_type=Path), help="TOML file of settings; options given here override it."
+)
+@click.option("--size", type=int, help="Width of level 0: a power of two, 8-8192.  [default: 512]")
+@click.option("--tones", type=int, help="Number of tones, 2-16.  [default: 6]")
+@click.option("--seed", type=int, help="Random seed; the same seed gives the same bytes.  [default: 0]")
+@click.option(
+    "--ladder",
+    help="Target tones: 'reference' (the Unity book set's L* 93.0 ... 23.9), 'even' "
+    "(L* 92 ... 22), or L* values light to dark, e.g. 90,75,60,45,30,15.  [default: reference]",
+)
+@click.option("--style", help="Stroke style: pencil or ink.  [default: pencil]")
+@click.option("--force", is_flag=True, help="Replace an output folder that is not a tamkit set.")
+@click.option("--quiet", "-q", is_flag=True, help="No progress bar or summary.")
+def generate(
+    out: Path,
+    config: Path | None,
+    size: int | None,
+    tones: int | None,
+    seed: int | None,
+    ladder: str | None,
+    style: str | None,
+    force: bool,
+    quiet: bool,
+) -> None:
+    """Draw a tonal art map: every tone at every mip level, nested, tileable, calibrated.
+
+    Writes OUT/hatch_0.png … (level 0, lightest first), OUT/mips/ (every level), OUT/strokes.csv,
+    OUT/tam.json and the calibration report OUT/report.html, report.json, contact_sheet.png.
+    """
+    from tamkit.builder import stroke_level_count
+    from tamkit.config import load_config_file, make_config
+    from tamkit.pipeline import generate_folder
+
+    file_values = load_config_file(config) if config is not None else None
+    cfg = make_config(file_values, size=size, tones=tones, seed=seed, ladder=ladder, style=style)
+    start = time.perf_counter()
+    if _progress_enabled(quiet):
+        from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+        total = cfg.tones * stroke_level_count(cfg)
+        with Progress(
+            TextColumn("{task.description}"),
+            BarColumn(),
+            TextColumn("{task.completed}/{task.total}"),
+            TimeElapsedColumn(),
+            transient=True,
+        ) as bar:
+            task = bar.add_task("drawing strokes", total=total)
+
+            def progress(tone: int, level: int, done: int) -> None:
+                bar.update(task, completed=done, description=f"tone {tone} level {level}")
+
+            result = generate_folder(cfg, out, force, progress)
+    else:
+        result = generate_folder(cfg, out, force)
+    if not quiet:
+        s = result.report["summary"]
+        print(
+            f"wrote {out}: {cfg.tones} tones x {cfg.levels} levels ({cfg.size}px), {len(result.tam.strokes)} strokes, "
+            f"max |error| {s['max_error_L']:.3f} L*, {time.perf_counter() - start:.2f} s"
+        )
+        print(f"report: {out / 'report.html'}" + (f"  ({s['flags']} problems flagged)" if s["flags"] else ""))
+
+
+@app.command()
+@click.argument("paths", nargs=-1, required=True, type=click.Path(path_type=Path))
+@click.option(
+    "--pattern",
+    help="Group tone x level files by name, e.g. 'name{tone}_{level}.png'. Levels are "
+    "ordered by size, so level numbers may count either way.",
+)
+@click.option("--json", "json_file", type=click.Path(path_type=Path), help="Write the report JSON to this file.")
+@click.option(
+    "--report",
+    type=click.Path(path_type=Path),
+    help="Write report.html, report.json and contact_sheet.png into this folder.",
+)
+@click.option("--quiet", "-q", is_flag=True, help="Print nothing.")
+def measure(
+    paths: tuple[Path, ...], pattern: str | None, json_file: Path | None, report: Path | None, quiet: bool
+) -> None:
+    """Measure any hatch set: tone per image in linear light, drift across levels, nesting, seams.
+
+    PATHS: a tamkit folder, a folder of images (one per tone, in name order), or image files in
+    tone order.
+
+    Problems (a level whose tone drifts more than 2 L* from full size, a tone not darker than the
+    previous one, broken nesting, visible seams, misses of a tamkit set's targets) are listed under
+    "flags" in the report.
+    """
+    from tamkit.pipeline import measure_paths
+
+    rep = measure_paths(list(paths), pattern, json_file, report)
+    if quiet:
+        return
+    for t in rep["tones"]:
+        lv = t["levels"]
+        line = (
+            f"tone {t['tone']}: L* {lv[0]['L']:6.2f}  mean code {lv[0]['mean_code']:.3f}  mean Y {lv[0]['mean_Y']:.3f}"
+        )
+        if len(lv) > 1:
+            line += f"  levels {len(lv)}, max drift {max(abs(e['drift_L']) for e in lv):.2f} L*"
+        if "target_L" in t:
+            line += f"  target {t['target_L']:g}"
+        print(line)
+    flags = rep["flags"]
+    print(f"{len(flags)} problem{'s' if len(flags) != 1 else ''} flagged")
+    for f in flags[:20]:
+        print(f"  tone {f['tone']} level {f['level']} ({f['size'][0]}x{f['size'][1]}): {f['kind']}: {f['detail']}")
+    if len(flags) > 20:
+        print(f"  … and {len(flags) - 20} more (see the report)")
+
+
+def main() -> None:
+    """Entry point of the ``tamkit`` console script."""
+    try:
+        rv = app.main(prog_name="tamkit", standalone_mode=False)
+    except click.UsageError as e:
+        print(f"tamkit: error: {e.format_message()}", file=sys.stderr)
+        sys.exit(2)
+    except click.ClickException as e:
+        print(f"tamkit: error: {e.format_message()}", file=sys.stderr)
+        sys.exit(2)
+    except UserError as e:
+        print(f"tamkit: error: {e}", file=sys.stderr)
+        sys.exit(2)
+    except (KeyboardInterrupt, click.Abort):
+        print("tamkit: interrupted", file=sys.stderr)
+        sys.exit(130)
+    sys.exit(rv if isinstance(rv, int) else 0)
+
+
+if __name__ == "__main__":
+    main()
