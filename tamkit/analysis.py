@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from tamkit.strokes import STROKE_FIELDS, apply_stroke, rasterize
+from tamkit.strokes import STROKE_FIELDS, rasterize
 
 _COL = {name: i for i, name in enumerate(STROKE_FIELDS)}
 
@@ -36,28 +36,46 @@ def uniformity(luminance: np.ndarray) -> float:
     return float(local.std() / mean) if mean > 0 else 0.0
 
 
-def random_placement(strokes: np.ndarray, size: int, tones: int, seed: int = 0) -> list[np.ndarray]:
-    """Each tone's level 0 redrawn with the same strokes at uniformly random centres.
+class RandomPlacement:
+    """Each tone's full-size level redrawn with the same strokes at random places.
 
-    The baseline that tamkit's placement must beat on `uniformity`. Stroke ``i`` gets the same
-    random centre in every tone, so tone ``k`` is tone ``k - 1`` plus that tone's new strokes.
-
-    Returns
-    -------
-    list of numpy.ndarray
-        ``tones`` float32 images of linear reflectance, ``size`` square.
+    The baseline that tamkit's placement must beat on `uniformity`. Strokes are fed in the order
+    they were drawn into level 0, as rasterized footprints; each footprint is moved by a random
+    whole-pixel offset (the image is a torus, so a moved footprint is exactly the same stroke drawn
+    elsewhere). The builder can feed the footprints it draws anyway (see
+    `tamkit.builder.build_tam`'s ``on_full_size``); `random_placement` rasterizes them afresh and
+    gives the same images bit for bit.
     """
-    moved = strokes.copy()
-    rng = np.random.default_rng(seed)
-    moved[:, _COL["cx"]] = rng.random(len(moved))
-    moved[:, _COL["cy"]] = rng.random(len(moved))
-    image = np.ones(size * size, dtype=np.float32)
-    out = []
-    for k in range(tones):
-        for stroke in moved[moved[:, _COL["tone"]] == k]:
-            apply_stroke(image, *rasterize(stroke, size))
-        out.append(image.reshape(size, size).copy())
-    return out
+
+    def __init__(self, size: int, tones: int, seed: int = 0):
+        self.size, self.tones = size, tones
+        self._rng = np.random.default_rng(seed)
+        self._image = np.ones(size * size, dtype=np.float32)
+        self._done: list[np.ndarray] = []
+
+    def add(self, tone: int, index: np.ndarray, factor: np.ndarray) -> None:
+        """Draw one footprint (flat ``index``, ``factor`` as from `tamkit.strokes.rasterize`) of a tone."""
+        while len(self._done) < tone:
+            self._done.append(self._image.reshape(self.size, self.size).copy())
+        dy, dx = self._rng.integers(0, self.size, 2).tolist()
+        row, col = np.divmod(index, self.size)
+        moved = ((row + dy) % self.size) * self.size + (col + dx) % self.size
+        self._image[moved] *= factor
+
+    def images(self) -> list[np.ndarray]:
+        """Per tone, the float32 linear reflectance of its randomly placed strokes."""
+        out = list(self._done)
+        while len(out) < self.tones:
+            out.append(self._image.reshape(self.size, self.size).copy())
+        return out
+
+
+def random_placement(strokes: np.ndarray, size: int, tones: int, seed: int = 0) -> list[np.ndarray]:
+    """`RandomPlacement` images of a stroke table (rows in the order they were drawn)."""
+    rp = RandomPlacement(size, tones, seed)
+    for stroke in strokes:
+        rp.add(int(stroke[_COL["tone"]]), *rasterize(stroke, size))
+    return rp.images()
 
 
 def seam_ratio(code: np.ndarray) -> float:

@@ -40,6 +40,7 @@ _DONE_L = 0.02
 _MAX_LAYERS = 64
 
 ProgressCallback = Callable[[int, int, int], None]
+FootprintCallback = Callable[[int, np.ndarray, np.ndarray], None]
 
 
 class ToneUnreachableError(Exception):
@@ -170,7 +171,9 @@ def area_average(image: np.ndarray) -> np.ndarray:
     return image.reshape(n, 2, n, 2).mean(axis=(1, 3), dtype=np.float64).astype(np.float32)
 
 
-def build_tam(config: TamConfig, progress: ProgressCallback | None = None) -> Tam:
+def build_tam(
+    config: TamConfig, progress: ProgressCallback | None = None, on_full_size: FootprintCallback | None = None
+) -> Tam:
     """Build a tonal art map.
 
     Parameters
@@ -180,6 +183,9 @@ def build_tam(config: TamConfig, progress: ProgressCallback | None = None) -> Ta
     progress : callable, optional
         Called as ``progress(tone, level, done)`` after each level is filled, where ``done`` counts
         filled levels so far out of ``config.tones * stroke_level_count(config)``.
+    on_full_size : callable, optional
+        Called as ``on_full_size(tone, index, factor)`` with each stroke's rasterized footprint
+        as it is drawn into level 0, in stroke-table order (e.g. `tamkit.analysis.RandomPlacement.add`).
 
     Returns
     -------
@@ -235,8 +241,11 @@ def build_tam(config: TamConfig, progress: ProgressCallback | None = None) -> Ta
                 best[_COL["tone"]], best[_COL["level"]] = tone, m
                 strokes.append(best)
                 lv.add(idx, fac)
-                for j in range(m):
-                    levels[j].add(*rasterize(best, sizes[j]))
+                for j in reversed(range(m)):
+                    idx, fac = rasterize(best, sizes[j])
+                    levels[j].add(idx, fac)
+                if on_full_size is not None:
+                    on_full_size(tone, idx, fac)
                 if last:
                     break
             done += 1

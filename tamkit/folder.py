@@ -171,9 +171,11 @@ def write_tam_files(folder: Path, tam: Tam) -> dict[str, Any]:
     folder = Path(folder)
     (folder / "mips").mkdir()
     for k, levels in enumerate(tam.images):
-        (folder / tone_file(k)).write_bytes(encode_png(levels[0]))
         for level, img in enumerate(levels):
-            (folder / level_file(k, level)).write_bytes(encode_png(img))
+            data = encode_png(img)
+            (folder / level_file(k, level)).write_bytes(data)
+            if level == 0:
+                (folder / tone_file(k)).write_bytes(data)
     (folder / STROKES).write_text(strokes_csv(tam.strokes), encoding="utf-8")
     data = manifest(tam)
     (folder / MANIFEST).write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8")

@@ -44,11 +44,15 @@ class HatchSet:
         Target L* per tone, when the set says (tamkit sets do).
     strokes : numpy.ndarray, optional
         The stroke table of a tamkit set.
+    random_baseline : list of numpy.ndarray, optional
+        Per tone, level 0 with the same strokes placed at random
+        (`tamkit.analysis.RandomPlacement`); computed from ``strokes`` when needed if absent.
     """
 
     tones: list[list[LevelImage]]
     targets: list[float] | None = None
     strokes: np.ndarray | None = None
+    random_baseline: list[np.ndarray] | None = None
     meta: dict = field(default_factory=dict)
 
 

@@ -10,7 +10,7 @@ import numpy as np
 from tamkit.errors import UserError
 
 #: Fixed PNG settings, so the same pixels always give the same bytes.
-_PNG_PARAMS = [cv2.IMWRITE_PNG_COMPRESSION, 6]
+_PNG_PARAMS = [cv2.IMWRITE_PNG_COMPRESSION, 3]
 
 
 def encode_png(image: np.ndarray) -> bytes:

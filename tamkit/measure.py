@@ -57,8 +57,8 @@ def measure_set(hatch_set: HatchSet, source: str) -> dict[str, Any]:
     targets = hatch_set.targets
     flags: list[dict[str, Any]] = []
     tones_out = []
-    random_images = None
-    if hatch_set.strokes is not None and len(hatch_set.strokes):
+    random_images = hatch_set.random_baseline
+    if random_images is None and hatch_set.strokes is not None and len(hatch_set.strokes):
         w = hatch_set.tones[0][0].image.shape[1]
         random_images = random_placement(hatch_set.strokes, w, len(hatch_set.tones))
 

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from tamkit.analysis import RandomPlacement
 from tamkit.builder import ProgressCallback, Tam, ToneUnreachableError, build_tam
 from tamkit.config import TamConfig
 from tamkit.errors import UserError
@@ -52,11 +53,13 @@ def generate_folder(
         Refused output folder, or a tone the ink cannot reach.
     """
     check_output_folder(out, force)
+    baseline = RandomPlacement(config.size, config.tones)
     try:
-        tam = build_tam(config, progress)
+        tam = build_tam(config, progress, on_full_size=baseline.add)
     except ToneUnreachableError as e:
         raise UserError(str(e)) from None
     hatch_set = hatch_set_of(tam)
+    hatch_set.random_baseline = baseline.images()
     report = measure_set(hatch_set, source="tamkit generate")
     with atomic_folder(out) as tmp:
         manifest = write_tam_files(tmp, tam)

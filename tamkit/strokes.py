@@ -14,6 +14,8 @@ edge), and everything wraps around the texture's edges, so every texture tiles w
 
 from __future__ import annotations
 
+import functools
+import math
 from dataclasses import dataclass, fields
 
 import numpy as np
@@ -165,6 +167,13 @@ def _offset(stroke: np.ndarray, t: np.ndarray, length_px: float | np.ndarray) ->
     return length_px * off
 
 
+@functools.cache
+def _axis_points(points: int) -> np.ndarray:
+    t = np.linspace(-1.0, 1.0, points)[None, :]
+    t.flags.writeable = False
+    return t
+
+
 def centre_line(strokes: np.ndarray, points: int) -> tuple[np.ndarray, np.ndarray]:
     """Points along the centre lines of strokes, in texture units (not wrapped).
 
@@ -180,7 +189,7 @@ def centre_line(strokes: np.ndarray, points: int) -> tuple[np.ndarray, np.ndarra
     x, y : numpy.ndarray
         ``(K, points)`` coordinates in texture units.
     """
-    t = np.linspace(-1.0, 1.0, points)[None, :]
+    t = _axis_points(points)
     ang = strokes[:, _COL["angle"], None]
     half = 0.5 * strokes[:, _COL["length"], None]
     off = _offset(strokes[:, None, :], t, 2 * half)
@@ -209,55 +218,56 @@ def rasterize(stroke: np.ndarray, size: int) -> tuple[np.ndarray, np.ndarray]:
         ``float32`` reflectance factor ``1 - darkness * coverage`` for each index, in [0, 1).
     """
     n = size
-    ang = stroke[_COL["angle"]]
-    ux, uy = np.cos(ang), np.sin(ang)
-    px, py = stroke[_COL["cx"]] * n, stroke[_COL["cy"]] * n
-    length_px = stroke[_COL["length"]] * n
-    half = 0.5 * length_px
-    width = stroke[_COL["width"]]
-    bend, amp = abs(stroke[_COL["bend"]]), abs(stroke[_COL["wave_amp"]])
+    (_, _, cx, cy, ang, length, width, darkness, bend, amp, cycles, phase, taper_start, taper_end, tip) = (
+        stroke.tolist()
+    )
+    ux, uy = math.cos(ang), math.sin(ang)
     nx, ny = -uy, ux
+    px, py = cx * n, cy * n
+    length_px = length * n
+    half = 0.5 * length_px
     swap = abs(uy) > abs(ux)  # walk the major axis: columns (x) or, swapped, rows (y)
     if swap:  # swapping both points and vectors leaves every dot product unchanged
         px, py, ux, uy, nx, ny = py, px, uy, ux, ny, nx
-    reach = (bend + amp) * length_px + 0.5 * width + 1.0
+    reach = (abs(bend) + abs(amp)) * length_px + 0.5 * width + 1.0
     extent = half * abs(ux) + reach * abs(nx)
-    xs = np.arange(np.floor(px - extent), np.ceil(px + extent) + 1.0)
+    xs = np.arange(math.floor(px - extent), math.ceil(px + extent) + 1)
     # Per column: where the centre line crosses it, its sideways offset, the tapered half-width
     # and the anti-aliased end caps. These vary slowly, so they are evaluated once per column.
-    dx = xs + 0.5 - px
-    a = dx / ux
-    t = np.minimum(np.maximum(a / half, -1.0), 1.0)
-    off = _offset(stroke, t, length_px)
-    yc = py + a * uy + off * ny
-    q = np.minimum(
-        (1 + t) / (2 * max(stroke[_COL["taper_start"]], 1e-6)), (1 - t) / (2 * max(stroke[_COL["taper_end"]], 1e-6))
-    )
-    q = np.minimum(q, 1.0)
-    tip = stroke[_COL["tip"]]
-    half_w = 0.5 * width * (tip + (1 - tip) * q * (2 - q))
+    dx = xs + (0.5 - px)
+    a = dx * (1.0 / ux)
+    t = np.minimum(np.maximum(a * (1.0 / half), -1.0), 1.0)
+    off = (bend * length_px) * (1.0 - t * t)
+    if amp:
+        off += (amp * length_px) * np.sin((math.pi * cycles) * (t + 1.0) + phase)
+    yc = (a * uy + py) + off * ny
+    q = np.minimum((1.0 + t) * (0.5 / max(taper_start, 1e-6)), (1.0 - t) * (0.5 / max(taper_end, 1e-6)))
+    np.minimum(q, 1.0, out=q)
+    half_w = (0.5 * width * tip) + (0.5 * width * (1.0 - tip)) * (q * (2.0 - q))
     along = np.minimum(a + 0.5, half) - np.maximum(a - 0.5, -half)
-    along = np.maximum(np.minimum(along, 1.0), 0.0)
-    # Per pixel: signed distance across the (locally straight) band and its box-filtered overlap.
-    slope = np.arctan(4 * bend + 2 * np.pi * stroke[_COL["wave_cycles"]] * amp)
-    cos_eff = max(np.cos(np.arccos(min(abs(ux), 1.0)) + slope), 0.2)
-    rows = int(np.ceil((0.5 * width + 0.75) / cos_eff))
+    np.maximum(np.minimum(along, 1.0, out=along), 0.0, out=along)
+    # Per pixel: signed distance across the (locally straight) band, and its overlap with the
+    # pixel's footprint: a box as wide as the unit square's projection on the normal
+    # (|nx| + |ny|), exact for axis-aligned strokes and free of the aliasing a unit box has on
+    # thin diagonal ones.
+    slope = math.atan(4 * abs(bend) + 2 * math.pi * cycles * abs(amp))
+    cos_eff = max(math.cos(math.acos(min(abs(ux), 1.0)) + slope), 0.2)
+    rows = math.ceil((0.5 * width + 0.75) / cos_eff)
     base = np.floor(yc)
-    ys = base[None, :] + np.arange(-rows, rows + 1.0)[:, None]
-    s = ys * ny + ((0.5 - py) * ny + dx * nx - off)[None, :]
-    # The pixel's footprint across the band is a box as wide as the unit square's projection on
-    # the normal (|nx| + |ny|): exact for axis-aligned strokes, and free of the aliasing a unit box
-    # has on thin diagonal ones.
+    ys = base + np.arange(-rows, rows + 1.0)[:, None]
     foot = 0.5 * (abs(nx) + abs(ny))
-    cov = np.minimum(s + foot, half_w) - np.maximum(s - foot, -half_w)
+    s = ys * ny
+    s += (dx * nx - off) + (0.5 - py) * ny
+    cov = np.minimum(s + foot, half_w)
+    cov -= np.maximum(s - foot, -half_w)
     cov *= 1.0 / (2 * foot)
     np.minimum(cov, 1.0, out=cov)
-    np.maximum(cov, 0.0, out=cov)
-    cov *= along
-    keep = cov > 0
-    col = np.broadcast_to((xs.astype(np.int64) % n)[None, :], ys.shape)[keep]
-    row = ys[keep].astype(np.int64) % n
-    factor = (1.0 - stroke[_COL["darkness"]] * cov[keep]).astype(np.float32)
+    cov *= along  # negative only where `cov` is, and those are dropped here
+    flat = np.flatnonzero(cov > 0)
+    c = flat % len(xs)
+    factor = (1.0 - darkness * cov.ravel()[flat]).astype(np.float32)
+    row = (base[c] + (flat // len(xs) - rows)).astype(np.int64) % n
+    col = (xs % n)[c]
     index = col * n + row if swap else row * n + col
     if ys.shape[1] > n or ys.shape[0] > n:  # longer than the image: it wraps onto itself
         order = np.argsort(index, kind="stable")

@@ -66,7 +66,12 @@ CODE_TO_Y: np.ndarray = srgb_decode(np.arange(256) / 255.0)
 
 # Linear luminance at the midpoints between consecutive code values: the rounding thresholds of
 # `quantize`, so that a linear value is given the code whose sRGB value is nearest to its own.
-_CODE_THRESHOLDS: np.ndarray = srgb_decode((np.arange(255) + 0.5) / 255.0)
+# The last entry (above any Y) stops code 255 from rounding further up.
+_CODE_THRESHOLDS: np.ndarray = np.append(srgb_decode((np.arange(255) + 0.5) / 255.0), np.inf)
+# A fine table of the code at the start of each of 2**16 equal Y bins: no bin holds more than one
+# threshold (the closest two are 3e-4 apart, a bin 1.5e-5 wide), so one comparison finishes it.
+_BINS = 1 << 16
+_BIN_CODE: np.ndarray = np.searchsorted(_CODE_THRESHOLDS, np.arange(_BINS) / _BINS, side="right").astype(np.uint8)
 
 
 def quantize(y: np.ndarray) -> np.ndarray:
@@ -82,7 +87,9 @@ def quantize(y: np.ndarray) -> np.ndarray:
     numpy.ndarray
         ``uint8`` array of the same shape; equal to ``round(255 * srgb_encode(y))``.
     """
-    return np.searchsorted(_CODE_THRESHOLDS, y, side="right").astype(np.uint8)
+    y = np.clip(np.asarray(y, dtype=np.float64), 0.0, 1.0)
+    code = _BIN_CODE[np.minimum((y * _BINS).astype(np.int64), _BINS - 1)]
+    return code + (y >= _CODE_THRESHOLDS[code])
 
 
 def luminance_of_image(image: np.ndarray) -> np.ndarray:
