@@ -37,6 +37,7 @@ STROKE_FIELDS: tuple[str, ...] = (
     "taper_start",  # fraction of the length over which the start narrows to the tip width
     "taper_end",  # the same at the end
     "tip",  # width at the very ends, as a fraction of the full width
+    "pressure",  # how much lighter the ink is at the very ends (0 = even darkness, 1 = fades to nothing)
 )
 _COL = {name: i for i, name in enumerate(STROKE_FIELDS)}
 
@@ -71,6 +72,9 @@ class StrokeStyle:
         Fractions of the length over which each end narrows.
     tip : float
         Width at the very ends as a fraction of the full width.
+    pressure : float
+        Pen pressure falling off towards the ends, over the same taper lengths: the ink at the very
+        ends is this fraction lighter (0 = even darkness along the stroke).
     """
 
     name: str = "pencil"
@@ -87,6 +91,7 @@ class StrokeStyle:
     taper_start: float = 0.15
     taper_end: float = 0.25
     tip: float = 0.3
+    pressure: float = 0.4
 
     @classmethod
     def field_names(cls) -> list[str]:
@@ -112,6 +117,7 @@ STYLES: dict[str, StrokeStyle] = {
         taper_start=0.05,
         taper_end=0.35,
         tip=0.15,
+        pressure=0.0,
     ),
 }
 
@@ -152,6 +158,7 @@ def sample_strokes(rng: np.random.Generator, style: StrokeStyle, directions_deg:
     s[:, _COL["taper_start"]] = style.taper_start
     s[:, _COL["taper_end"]] = style.taper_end
     s[:, _COL["tip"]] = style.tip
+    s[:, _COL["pressure"]] = style.pressure
     return s
 
 
@@ -218,7 +225,7 @@ def rasterize(stroke: np.ndarray, size: int) -> tuple[np.ndarray, np.ndarray]:
         ``float32`` reflectance factor ``1 - darkness * coverage`` for each index, in [0, 1).
     """
     n = size
-    (_, _, cx, cy, ang, length, width, darkness, bend, amp, cycles, phase, taper_start, taper_end, tip) = (
+    (_, _, cx, cy, ang, length, width, darkness, bend, amp, cycles, phase, taper_start, taper_end, tip, pressure) = (
         stroke.tolist()
     )
     ux, uy = math.cos(ang), math.sin(ang)
@@ -243,7 +250,8 @@ def rasterize(stroke: np.ndarray, size: int) -> tuple[np.ndarray, np.ndarray]:
     yc = (a * uy + py) + off * ny
     q = np.minimum((1.0 + t) * (0.5 / max(taper_start, 1e-6)), (1.0 - t) * (0.5 / max(taper_end, 1e-6)))
     np.minimum(q, 1.0, out=q)
-    half_w = (0.5 * width * tip) + (0.5 * width * (1.0 - tip)) * (q * (2.0 - q))
+    q *= 2.0 - q  # ease: 0 at the very end, 1 once past the taper
+    half_w = (0.5 * width * tip) + (0.5 * width * (1.0 - tip)) * q
     along = np.minimum(a + 0.5, half) - np.maximum(a - 0.5, -half)
     np.maximum(np.minimum(along, 1.0, out=along), 0.0, out=along)
     # Per pixel: signed distance across the (locally straight) band, and its overlap with the
@@ -262,10 +270,11 @@ def rasterize(stroke: np.ndarray, size: int) -> tuple[np.ndarray, np.ndarray]:
     cov -= np.maximum(s - foot, -half_w)
     cov *= 1.0 / (2 * foot)
     np.minimum(cov, 1.0, out=cov)
+    along *= darkness * (1.0 - pressure) + (darkness * pressure) * q  # ink per column: caps x pressure
     cov *= along  # negative only where `cov` is, and those are dropped here
     flat = np.flatnonzero(cov > 0)
     c = flat % len(xs)
-    factor = (1.0 - darkness * cov.ravel()[flat]).astype(np.float32)
+    factor = (1.0 - cov.ravel()[flat]).astype(np.float32)
     row = (base[c] + (flat // len(xs) - rows)).astype(np.int64) % n
     col = (xs % n)[c]
     index = col * n + row if swap else row * n + col

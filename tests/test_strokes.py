@@ -95,3 +95,14 @@ def test_taper_thins_the_ends():
     cols = img.sum(axis=0)
     mid, end = cols[64], cols[int(128 * 0.2) + 2]
     assert mid == pytest.approx(3.0, abs=1e-4) and end < 0.5 * mid
+
+
+def test_pressure_lightens_the_ends_not_the_middle():
+    s = straight(width=2.0, length=0.6)
+    s[COL["taper_start"]] = s[COL["taper_end"]] = 0.3
+    even = 1 - render_strokes(s[None], 128)
+    s[COL["pressure"]] = 0.8
+    pressed = 1 - render_strokes(s[None], 128)
+    assert pressed[:, 64].sum() == pytest.approx(even[:, 64].sum(), rel=1e-6)
+    end = int(128 * 0.2) + 2
+    assert pressed[:, end].sum() < 0.5 * even[:, end].sum()
