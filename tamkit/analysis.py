@@ -100,6 +100,10 @@ def seam_ratio(code: np.ndarray) -> float:
     return out if out > 0 else 1.0
 
 
-def nesting_violations(lighter: np.ndarray, darker: np.ndarray) -> float:
-    """Fraction of pixels where the darker tone is lighter than the lighter tone (0 when nested)."""
-    return float(np.mean(darker.astype(np.int32) > lighter.astype(np.int32)))
+def nesting_violations(lighter: np.ndarray, darker: np.ndarray, tolerance: float = 0.0) -> float:
+    """Fraction of pixels where the darker tone is lighter than the lighter tone by more than ``tolerance``.
+
+    0 for a nested pair. Inputs are code values on the same scale (e.g. 0–255); a small tolerance
+    absorbs lossy-compression noise.
+    """
+    return float(np.mean(np.asarray(darker, dtype=np.float64) > np.asarray(lighter, dtype=np.float64) + tolerance))

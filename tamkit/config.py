@@ -87,7 +87,8 @@ class TamConfig:
     candidates : tuple of int
         Candidates per stroke for the lightest and the darkest tone (geometric in between).
     goodness_scales : int
-        Pyramid scales in the goodness (0 = pixel term only; 1–4 add 1/64 … 1/8 of the width).
+        Pyramid scales in the goodness (0 = pixel term only; 1–4 add box means over 1/64, 1/32,
+        1/16 and 1/8 of the width).
     min_stroke_size : int
         Smallest level that receives strokes; smaller levels are area averages in linear light.
     """
@@ -100,7 +101,7 @@ class TamConfig:
     style: StrokeStyle = field(default_factory=StrokeStyle)
     directions: tuple[tuple[float, ...], ...] = default_directions(6)
     candidates: tuple[int, int] = (48, 16)
-    goodness_scales: int = 3
+    goodness_scales: int = 4
     min_stroke_size: int = 16
 
     @property
@@ -200,10 +201,21 @@ def _check_style(base: StrokeStyle, overrides: dict[str, Any]) -> StrokeStyle:
     for key in unit:
         if not 0 < getattr(style, key) <= 1:
             raise UserError(f"stroke.{key}: must lie in (0, 1], got {getattr(style, key):g}")
-    nonneg = ("width_jitter", "angle_jitter", "darkness_jitter", "curvature", "waviness", "taper_start", "taper_end")
+    nonneg = (
+        "width_jitter",
+        "angle_jitter",
+        "darkness_jitter",
+        "curvature",
+        "waviness",
+        "taper_start",
+        "taper_end",
+        "pressure",
+    )
     for key in nonneg:
         if getattr(style, key) < 0:
             raise UserError(f"stroke.{key}: must not be negative, got {getattr(style, key):g}")
+    if style.pressure > 1:
+        raise UserError(f"stroke.pressure: must lie in [0, 1], got {style.pressure:g}")
     if style.width_jitter >= 1:
         raise UserError(f"stroke.width_jitter: must be below 1, got {style.width_jitter:g}")
     if style.length_min > style.length_max:
@@ -309,7 +321,7 @@ def make_config(file_values: dict[str, Any] | None = None, **cli: Any) -> TamCon
         _require_int("candidates", candidates[0], 1, 100000),
         _require_int("candidates", candidates[1], 1, 100000),
     )
-    scales = _require_int("goodness_scales", values.get("goodness_scales", 3), 0, 4)
+    scales = _require_int("goodness_scales", values.get("goodness_scales", 4), 0, 4)
     min_stroke = _check_size("min_stroke_size", values.get("min_stroke_size", 16))
     if min_stroke > size:
         raise UserError(f"min_stroke_size: {min_stroke} exceeds size {size}")

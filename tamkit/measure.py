@@ -21,6 +21,10 @@ TONE_TOLERANCE_L = 0.5
 DRIFT_LIMIT_L = 2.0
 #: A pair of tones with more than this fraction of pixels breaking nesting is flagged ``not_nested``.
 NESTING_LIMIT = 0.005
+#: A pixel breaks nesting when the darker tone's code exceeds the lighter's by more than this many
+#: 8-bit codes: JPEG noise in a nested set stays within it (the reference set: 12–18 % of pixels
+#: above by 1–7 codes, none by 8).
+NESTING_TOLERANCE = 8.0
 #: A seam ratio above this is flagged ``seam`` (about 1 is seamless; see `tamkit.analysis.seam_ratio`).
 SEAM_LIMIT = 3.0
 #: Images smaller than this are too small for a meaningful seam figure.
@@ -29,11 +33,6 @@ SEAM_MIN_SIZE = 64
 
 def _r(v: float, digits: int = 4) -> float:
     return round(float(v), digits)
-
-
-def _comparable(image: np.ndarray) -> np.ndarray:
-    """Grey values to compare pixelwise: the codes themselves for grey, luminance for colour."""
-    return image if image.ndim == 2 else luminance_of_image(image)
 
 
 def measure_set(hatch_set: HatchSet, source: str) -> dict[str, Any]:
@@ -110,7 +109,7 @@ def measure_set(hatch_set: HatchSet, source: str) -> dict[str, Any]:
             if a.image.shape[:2] != b.image.shape[:2]:
                 continue
             la, lb = tones_out[k]["levels"][j]["L"], tones_out[k + 1]["levels"][j]["L"]
-            frac = nesting_violations(_comparable(a.image), _comparable(b.image))
+            frac = nesting_violations(255 * code_of_image(a.image), 255 * code_of_image(b.image), NESTING_TOLERANCE)
             pair = {
                 "tones": [k, k + 1],
                 "level": j,
@@ -141,6 +140,7 @@ def measure_set(hatch_set: HatchSet, source: str) -> dict[str, Any]:
         "report_version": REPORT_VERSION,
         "source": source,
         "limits": {
+            "nesting_tolerance_codes": NESTING_TOLERANCE,
             "tone_error_L": TONE_TOLERANCE_L,
             "drift_L": DRIFT_LIMIT_L,
             "nesting_violations": NESTING_LIMIT,

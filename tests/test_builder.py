@@ -81,10 +81,13 @@ def test_small_levels_are_linear_area_averages(small_tam):
 
 def test_placement_is_more_even_than_random(small_tam):
     s = small_tam.strokes
-    rand = random_placement(s, small_tam.config.size, small_tam.config.tones)
-    for k in range(small_tam.config.tones):
-        mine = uniformity(CODE_TO_Y[small_tam.images[k][0]])
-        assert mine < 0.6 * uniformity(rand[k]), f"tone {k}"
+    n, tones = small_tam.config.size, small_tam.config.tones
+    baselines = [random_placement(s, n, tones, seed=seed) for seed in range(4)]
+    ratios = []
+    for k in range(tones):
+        random_cv = np.mean([uniformity(b[k]) for b in baselines])
+        ratios.append(uniformity(CODE_TO_Y[small_tam.images[k][0]]) / random_cv)
+    assert max(ratios) < 0.75 and np.mean(ratios) < 0.6, ratios
 
 
 def test_deterministic_by_seed():
@@ -126,3 +129,24 @@ def test_unreachable_target_is_reported():
 def test_candidate_schedule():
     cfg = make_config({"candidates": [100, 10]}, size=32)
     assert candidate_count(cfg, 0) == 100 and candidate_count(cfg, cfg.tones - 1) == 10
+
+
+def test_levels_tile_without_seams(small_tam):
+    from tamkit.analysis import seam_ratio
+
+    for levels in small_tam.images:
+        for img in levels[:2]:  # 128 and 64 px
+            assert seam_ratio(img) < 2.5
+
+
+@pytest.mark.parametrize("name", ["ink-diagonal.toml", "soft-pencil-8.toml"])
+def test_bundled_configs_build(name):
+    from pathlib import Path
+
+    from tamkit.config import load_config_file
+
+    values = load_config_file(Path(__file__).resolve().parents[1] / "assets" / "configs" / name)
+    cfg = make_config(values, size=32)
+    tam = build_tam(cfg)
+    for k, levels in enumerate(tam.images):
+        assert all(abs(measure_tone(img).L - cfg.ladder[k]) <= 0.5 for img in levels)

@@ -139,7 +139,8 @@ def test_measure_reference_set(run_cli, reference_dir, tmp_path):
     np.testing.assert_allclose(Y, [0.830, 0.626, 0.436, 0.278, 0.139, 0.041], atol=0.0005)
     assert all(p["darker"] for p in rep["pairs"])
     assert rep["tones"][0]["levels"][0]["file"].endswith("hatch_0.jpg")
-    assert {f["kind"] for f in rep["flags"]} <= {"not_nested"}
+    # the set is nested up to JPEG noise, tiles, and has no levels to drift
+    assert rep["flags"] == [] and rep["summary"]["max_nesting_violations"] < 1e-4
     assert (tmp_path / "rep" / "report.html").exists() and (tmp_path / "rep" / "contact_sheet.png").exists()
     # files given one by one, in tone order, measure the same
     files = [reference_dir / f"hatch_{k}.jpg" for k in range(6)]
