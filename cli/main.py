@@ -14,6 +14,7 @@ import click
 
 from tamkit import __version__
 from tamkit.errors import UserError
+from tamkit.render.keys import KEYS as PREVIEW_KEYS
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"], "max_content_width": 100})
@@ -146,6 +147,99 @@ def measure(
         print(f"  tone {f['tone']} level {f['level']} ({f['size'][0]}x{f['size'][1]}): {f['kind']}: {f['detail']}")
     if len(flags) > 20:
         print(f"  … and {len(flags) - 20} more (see the report)")
+
+
+@app.command(epilog="Keys in the window:\n\n\b\n" + "\n".join(f"  {k:>10}  {v}" for k, v in PREVIEW_KEYS))
+@click.argument("tam_dir", type=click.Path(path_type=Path))
+@click.option(
+    "--mesh",
+    default="sphere",
+    show_default=True,
+    help="Built-in mesh (plane, sphere, torus, knot, airplane, nut) or a mesh file pyvista reads "
+    "(.obj .ply .stl .vtp .vtk .glb).",
+)
+@click.option(
+    "--light-dir", help="Direction towards the light, world coordinates, fixed in the world.  [default: 0.5,0.6,1]"
+)
+@click.option("--tile-factor", type=float, help="Texture coordinates are multiplied by this.  [default: 1]")
+@click.option("--color", help="Tint: R,G,B in 0..1 (or 0..255, or #rrggbb).  [default: 1,1,1]")
+@click.option(
+    "--outline-width",
+    type=float,
+    help="Outline width as a fraction of the mesh's size; 0 = no outline.  [default: 0.01]",
+)
+@click.option("--outline-color", help="Outline colour, as --color.  [default: 0,0,0]")
+@click.option(
+    "--weights",
+    type=click.Choice(["continuous", "seed"]),
+    default="continuous",
+    show_default=True,
+    help="Weight table: continuous, or the published one with its jump in the lightest band.",
+)
+@click.option(
+    "--weights-at",
+    type=click.Choice(["fragment", "vertex"]),
+    default="fragment",
+    show_default=True,
+    help="Evaluate the weights per pixel or per vertex (as the seed does).",
+)
+@click.option(
+    "--mips",
+    type=click.Choice(["authored", "auto"]),
+    default=None,
+    help="Sample the TAM's own mip levels, or GPU-generated ones.  [default: authored when the set has them]",
+)
+@click.option("--mip-view", is_flag=True, help="Tint each mip level with its own colour.")
+@click.option("--screenshot", type=click.Path(path_type=Path), help="Render offscreen into this PNG and exit.")
+@click.option("--window-size", default="800x800", show_default=True, help="Window or screenshot size, WxH.")
+@click.option(
+    "--resolution",
+    type=click.IntRange(4, 2048),
+    default=64,
+    show_default=True,
+    help="Tessellation of the built-in shapes.",
+)
+def preview(
+    tam_dir: Path,
+    mesh: str,
+    light_dir: str | None,
+    tile_factor: float | None,
+    color: str | None,
+    outline_width: float | None,
+    outline_color: str | None,
+    weights: str,
+    weights_at: str,
+    mips: str | None,
+    mip_view: bool,
+    screenshot: Path | None,
+    window_size: str,
+    resolution: int,
+) -> None:
+    """Show a TAM on a mesh with the seed's "diffuse x 7" hatching shader.
+
+    TAM_DIR is a tamkit folder (its own mip levels are sampled), or a folder of six images, lightest
+    first (sampled with GPU-generated mipmaps). Opens an interactive window, or with --screenshot
+    renders offscreen (no display needed) and exits.
+    """
+    from tamkit.folder import is_tam_folder
+    from tamkit.hatchset import grey_levels, load_hatch_set
+    from tamkit.render.options import make_options, parse_window_size
+
+    size = parse_window_size(window_size)
+    if not tam_dir.is_dir():
+        raise UserError(f"{tam_dir}: no such folder")
+    hatch_set = load_hatch_set([tam_dir])
+    if mips is None:
+        mips = "authored" if is_tam_folder(tam_dir) else "auto"
+    options = make_options(
+        light_dir, tile_factor, color, outline_width, outline_color, weights, weights_at, mips, mip_view
+    )
+    levels = grey_levels(hatch_set, 6, need_chain=options.mips == "authored")
+    from tamkit.render.preview import preview as run_preview
+
+    run_preview(levels, mesh, options, screenshot, size, resolution)
+    if screenshot is not None:
+        print(f"wrote {screenshot}")
 
 
 def main() -> None:

@@ -138,3 +138,54 @@ def load_hatch_set(paths: list[Path], pattern: str | None = None) -> HatchSet:
         levels.sort(key=lambda li: -li.image.shape[0] * li.image.shape[1])
         tones.append(levels)
     return HatchSet(tones=tones)
+
+
+def grey_levels(hatch_set: HatchSet, tones: int, need_chain: bool) -> list[list[np.ndarray]]:
+    """8-bit grey levels of a set, checked for use as textures.
+
+    Parameters
+    ----------
+    hatch_set : HatchSet
+        The set.
+    tones : int
+        How many tones the consumer needs (the ×7 shader needs 6).
+    need_chain : bool
+        Require every tone to have its full mip chain: square, power-of-two, halving down to 1×1.
+        Otherwise only level 0 is returned for each tone.
+
+    Raises
+    ------
+    UserError
+        Wrong tone count, sizes that differ between tones, a non-square or non-power-of-two level,
+        or a missing level.
+    """
+    if len(hatch_set.tones) != tones:
+        raise UserError(f"the set has {len(hatch_set.tones)} tones; this needs exactly {tones}")
+    out = []
+    size = hatch_set.tones[0][0].image.shape[:2]
+    for k, levels in enumerate(hatch_set.tones):
+        imgs = []
+        for j, li in enumerate(levels if need_chain else levels[:1]):
+            img = li.image
+            if img.ndim == 3:  # colour: use the luma code, as measured
+                from tamkit.tone import code_of_image
+
+                img = np.clip(np.round(code_of_image(img) * 255), 0, 255).astype(np.uint8)
+            elif img.dtype != np.uint8:
+                img = (img.astype(np.uint32) * 255 // np.iinfo(img.dtype).max).astype(np.uint8)
+            h, w = img.shape
+            if j == 0 and (h, w) != size:
+                raise UserError(f"{li.file}: is {w}x{h} but tone 0 is {size[1]}x{size[0]}")
+            if h != w or w & (w - 1):
+                raise UserError(f"{li.file}: is {w}x{h}; levels must be square with a power-of-two size")
+            expected = size[0] >> j
+            if need_chain and w != expected:
+                raise UserError(f"{li.file}: level {j} of tone {k} is {w}x{h}, expected {expected}x{expected}")
+            imgs.append(img)
+        if need_chain and imgs[-1].shape[0] != 1:
+            raise UserError(
+                f"tone {k} has no level below {imgs[-1].shape[0]}x{imgs[-1].shape[0]} (its mip chain must "
+                "go down to 1x1; use --mips auto for a set without authored levels)"
+            )
+        out.append(imgs)
+    return out

@@ -36,11 +36,11 @@ def diffuse(normals: np.ndarray, light_dir: np.ndarray) -> np.ndarray:
     Zero-length or non-finite normals give 0 (the darkest tone), never NaN.
     """
     n = np.asarray(normals, dtype=np.float64)
-    l = np.asarray(light_dir, dtype=np.float64)  # noqa: E741
-    l = l / np.linalg.norm(l)
+    light = np.asarray(light_dir, dtype=np.float64)
+    light = light / np.linalg.norm(light)
     length = np.linalg.norm(n, axis=-1)
     with np.errstate(invalid="ignore", divide="ignore"):
-        d = (n @ l) / length
+        d = (n @ light) / length
     return np.where(np.isfinite(d), np.maximum(d, 0.0), 0.0)
 
 

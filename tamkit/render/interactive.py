@@ -1,0 +1,77 @@
+"""Keys of the interactive preview window."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from tamkit.images import write_png
+from tamkit.render.keys import KEYS
+from tamkit.render.scene import HatchScene, render_image
+
+HELP = "\n".join(f"{k:>10}  {v}" for k, v in KEYS)
+
+
+def _rotate(v: tuple[float, float, float], yaw: float, pitch: float) -> tuple[float, float, float]:
+    x, y, z = v
+    r = math.hypot(x, z)
+    az, el = math.atan2(x, z) + yaw, math.atan2(y, r) + pitch
+    el = max(-math.pi / 2 + 1e-3, min(math.pi / 2 - 1e-3, el))
+    return (math.cos(el) * math.sin(az), math.sin(el), math.cos(el) * math.cos(az))
+
+
+def run(scene: HatchScene, outline_width: float) -> None:
+    """Open the window and handle keys until it is closed."""
+    pl = scene.plotter
+    status = {"shot": 0}
+
+    def caption() -> str:
+        o = scene.options
+        return (
+            f"weights {o.weights} per {o.weights_at} | mips {o.mips}{' (tinted)' if o.mip_view else ''} | "
+            f"outline {'on' if o.outline_width > 0 else 'off'} | light {np.round(o.light_unit, 2).tolist()}"
+        )
+
+    def refresh() -> None:
+        pl.add_text(caption(), position="lower_left", font_size=9, color="black", name="status")
+        pl.render()
+
+    def light(yaw: float, pitch: float) -> None:
+        scene.set_options(light_dir=_rotate(scene.options.light_unit, yaw, pitch))
+        refresh()
+
+    def toggle(field: str, a: object, b: object) -> None:
+        scene.set_options(**{field: b if getattr(scene.options, field) == a else a})
+        refresh()
+
+    def toggle_mips() -> None:
+        if scene.has_chain:
+            toggle("mips", "authored", "auto")
+
+    def outline() -> None:
+        scene.set_options(outline_width=0.0 if scene.options.outline_width > 0 else (outline_width or 0.01))
+        refresh()
+
+    def shot() -> None:
+        while Path(f"tamkit-preview-{status['shot']}.png").exists():
+            status["shot"] += 1
+        path = Path(f"tamkit-preview-{status['shot']}.png")
+        write_png(path, render_image(pl))
+        print(f"saved {path}")
+
+    step = math.radians(15)
+    pl.add_key_event("Left", lambda: light(-step, 0.0))
+    pl.add_key_event("Right", lambda: light(step, 0.0))
+    pl.add_key_event("bracketleft", lambda: light(0.0, -step))
+    pl.add_key_event("bracketright", lambda: light(0.0, step))
+    pl.add_key_event("o", outline)
+    pl.add_key_event("k", lambda: toggle("weights", "continuous", "seed"))
+    pl.add_key_event("n", lambda: toggle("weights_at", "fragment", "vertex"))
+    pl.add_key_event("m", toggle_mips)
+    pl.add_key_event("l", lambda: toggle("mip_view", False, True))
+    pl.add_key_event("i", shot)
+    pl.add_text(HELP, position="upper_left", font_size=8, color="gray", name="keys")
+    pl.add_text(caption(), position="lower_left", font_size=9, color="black", name="status")
+    pl.show(title="tamkit preview")

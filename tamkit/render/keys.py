@@ -1,0 +1,14 @@
+"""Keys of the interactive preview window (plain data: the command line lists them without VTK)."""
+
+#: (key, what it does), as listed in the window and in ``tamkit preview --help``.
+KEYS = (
+    ("Left/Right", "orbit the light around the vertical axis"),
+    ("[ / ]", "lower / raise the light"),
+    ("o", "outline on/off"),
+    ("k", "weight table: continuous / seed (published, with its jump)"),
+    ("n", "weights per fragment / per vertex"),
+    ("m", "mip levels: authored / GPU-generated"),
+    ("l", "tint each mip level with its own colour"),
+    ("i", "save a screenshot (tamkit-preview-N.png)"),
+    ("q", "quit"),
+)

@@ -1,0 +1,174 @@
+"""The hatching preview: a mesh shaded with six hatch textures and the ×7 weights, plus its outline.
+
+`HatchScene` puts one mesh into a pyvista plotter with tamkit's shader (``shaders/hatch.glsl``)
+and, when the outline width is not 0, a second actor for the outline pass
+(``shaders/outline.glsl``). With ``mips="authored"`` each tone's own levels are packed into a
+mip atlas (`tamkit.mipatlas`) that the shader samples by hand, so the screen shows the TAM's
+levels — nested strokes — rather than levels the GPU filtered from level 0.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import replace
+
+import numpy as np
+
+# Without a display, go straight to EGL instead of failing on X first (and saying so).
+if not os.environ.get("DISPLAY") and "VTK_DEFAULT_OPENGL_WINDOW" not in os.environ:
+    os.environ["VTK_DEFAULT_OPENGL_WINDOW"] = "vtkEGLRenderWindow"
+
+import pyvista as pv  # noqa: E402
+import vtk  # noqa: E402
+from vtk.util.numpy_support import numpy_to_vtk  # noqa: E402
+
+from tamkit.mipatlas import PAD, atlas_shape, build_atlas  # noqa: E402
+from tamkit.render.glsl import apply_shader  # noqa: E402
+from tamkit.render.options import PreviewOptions  # noqa: E402
+
+TONES = 6
+
+
+def grey_texture(rows_up: np.ndarray, *, mipmap: bool, repeat: bool) -> vtk.vtkTexture:
+    """A one-channel 8-bit texture; ``rows_up[0]`` is the row at t = 0 (the image's bottom row)."""
+    h, w = rows_up.shape
+    image = vtk.vtkImageData()
+    image.SetDimensions(w, h, 1)
+    image.GetPointData().SetScalars(numpy_to_vtk(np.ascontiguousarray(rows_up).ravel(), deep=True))
+    tex = vtk.vtkTexture()
+    tex.SetInputData(image)
+    tex.SetInterpolate(True)
+    tex.SetMipmap(mipmap)
+    tex.SetRepeat(repeat)
+    tex.SetEdgeClamp(not repeat)
+    tex.SetColorModeToDirectScalars()
+    return tex
+
+
+class HatchScene:
+    """A hatched mesh (and optional outline) in a plotter.
+
+    Parameters
+    ----------
+    plotter : pyvista.Plotter
+        Where to draw.
+    mesh : pyvista.PolyData
+        A mesh prepared by `tamkit.render.meshes.prepare` (triangles, unit point normals).
+    levels : list of list of numpy.ndarray
+        Per tone (6), its 8-bit levels, level 0 first (just level 0 is enough for ``mips="auto"``).
+    options : PreviewOptions
+        Shading settings; change them later with `set_options`.
+    """
+
+    def __init__(self, plotter: pv.Plotter, mesh: pv.PolyData, levels: list[list[np.ndarray]], options: PreviewOptions):
+        self.plotter = plotter
+        self.mesh = mesh
+        self.levels = levels
+        self.size = levels[0][0].shape[0]
+        self.has_chain = all(len(t) == self.size.bit_length() for t in levels)
+        self.options = options
+        self.actor = plotter.add_mesh(mesh, color="white", smooth_shading=True, name="hatch", reset_camera=False)
+        self.actor.GetProperty().SetInterpolationToPhong()
+        self.outline: pv.Actor | None = None
+        self._textures: dict[str, list[vtk.vtkTexture]] = {}
+        self._defines: dict | None = None
+        self._mips: str | None = None
+        self._apply(options)
+
+    # ------------------------------------------------------------------ textures and shader
+
+    def _tone_textures(self, mips: str) -> list[vtk.vtkTexture]:
+        if mips not in self._textures:
+            if mips == "authored":
+                texs = [
+                    grey_texture(build_atlas([np.flipud(lv) for lv in tone]), mipmap=False, repeat=False)
+                    for tone in self.levels
+                ]
+            else:
+                texs = [grey_texture(np.flipud(tone[0]), mipmap=True, repeat=True) for tone in self.levels]
+            self._textures[mips] = texs
+        return self._textures[mips]
+
+    def _apply(self, o: PreviewOptions) -> None:
+        if o.mips == "authored" and not self.has_chain:
+            raise ValueError("authored mips need every level of every tone")
+        prop = self.actor.GetProperty()
+        if o.mips != self._mips:
+            prop.RemoveAllTextures()
+            for k, tex in enumerate(self._tone_textures(o.mips)):
+                prop.SetTexture(f"hatch{k}", tex)
+            self._mips = o.mips
+        defines = {"HATCH_PAD": PAD}
+        if o.weights == "seed":
+            defines["HATCH_SEED_TABLE"] = True
+        if o.weights_at == "vertex":
+            defines["HATCH_VERTEX_WEIGHTS"] = True
+        if self.mesh.active_texture_coordinates is not None:
+            defines["HATCH_MESH_UV"] = True
+        if o.mips == "authored":
+            defines["HATCH_AUTHORED_MIPS"] = True
+        sp = self.actor.GetShaderProperty()
+        if defines != self._defines:
+            apply_shader(sp, "hatch", defines)
+            self._defines = defines
+        light = o.light_unit
+        sp.GetVertexCustomUniforms().SetUniform3f("hatchLight", light)
+        fs = sp.GetFragmentCustomUniforms()
+        fs.SetUniform3f("hatchLight", light)
+        fs.SetUniformf("hatchTile", o.tile_factor)
+        fs.SetUniform3f("hatchTint", o.color)
+        fs.SetUniformf("hatchSize", float(self.size))
+        fs.SetUniformf("hatchMaxLevel", float(self.size.bit_length() - 1))
+        h, w = atlas_shape(self.size, self.size.bit_length())
+        fs.SetUniform2f("hatchAtlasSize", (float(w), float(h)))
+        fs.SetUniformi("hatchMipView", int(o.mip_view))
+        self._apply_outline(o)
+        self.options = o
+
+    def _apply_outline(self, o: PreviewOptions) -> None:
+        if o.outline_width <= 0:
+            if self.outline is not None:
+                self.plotter.remove_actor(self.outline)
+                self.outline = None
+            return
+        if self.outline is None:
+            self.outline = self.plotter.add_mesh(self.mesh, color="black", name="outline", reset_camera=False)
+            self.outline.GetProperty().SetFrontfaceCulling(True)
+            self.outline.GetProperty().SetInterpolationToPhong()
+            apply_shader(self.outline.GetShaderProperty(), "outline")
+        sp = self.outline.GetShaderProperty()
+        sp.GetVertexCustomUniforms().SetUniformf("hatchOutlineWidth", o.outline_width)
+        sp.GetFragmentCustomUniforms().SetUniform3f("hatchOutlineColor", o.outline_color)
+
+    def set_options(self, **changes) -> PreviewOptions:
+        """Change settings (e.g. ``weights="seed"``); takes effect at the next render."""
+        self._apply(replace(self.options, **changes))
+        return self.options
+
+
+def make_plotter(window_size: tuple[int, int], off_screen: bool) -> pv.Plotter:
+    """A plotter with a white background and one headlight.
+
+    The shader does its own lighting from a world-fixed direction; VTK needs one light anyway, or
+    it stops passing normals to the shaders.
+    """
+    plotter = pv.Plotter(off_screen=off_screen, window_size=window_size, lighting="none")
+    plotter.add_light(pv.Light(light_type="headlight"))
+    plotter.set_background("white")
+    return plotter
+
+
+def frame_camera(plotter: pv.Plotter, mesh: pv.PolyData, zoom: float = 1.35) -> None:
+    """Look down −Z at the mesh (+Y up), fitted to its bounds."""
+    plotter.view_xy()
+    plotter.reset_camera(bounds=mesh.bounds)
+    plotter.camera.zoom(zoom)
+
+
+def render_image(plotter: pv.Plotter) -> np.ndarray:
+    """Render now and return the window's RGB pixels (uint8, top row first)."""
+    if not getattr(plotter, "_tamkit_shown", False):
+        plotter.show(auto_close=False)
+        plotter._tamkit_shown = True
+    plotter.render()
+    return np.asarray(plotter.screenshot(return_img=True))
