@@ -7,6 +7,7 @@ the same size as the built-in plane, so tile factors and outline widths mean the
 
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -65,10 +66,7 @@ def load_mesh(spec: str, resolution: int = 64) -> pv.PolyData:
         path = Path(spec)
         if not path.is_file():
             raise UserError(f"--mesh: {spec!r} is neither a built-in mesh ({', '.join(BUILTIN)}) nor a file")
-        try:
-            data = pv.read(path)
-        except Exception as e:  # readers raise anything from ValueError to OSError
-            raise UserError(f"{path}: cannot read mesh ({type(e).__name__}: {str(e).splitlines()[0][:120]})") from None
+        data = _read_quietly(path)
         if isinstance(data, pv.MultiBlock):
             data = data.combine()
         try:
@@ -76,6 +74,25 @@ def load_mesh(spec: str, resolution: int = 64) -> pv.PolyData:
         except Exception:
             raise UserError(f"{path}: holds no surface to shade") from None
     return prepare(mesh, keep_uv=spec == "plane" or spec not in BUILTIN, source=spec)
+
+
+def _read_quietly(path: Path) -> pv.DataSet:
+    """`pyvista.read`, with VTK's own error printing silenced and its failures turned into one line."""
+    import vtk
+
+    shown = vtk.vtkObject.GetGlobalWarningDisplay()
+    vtk.vtkObject.GlobalWarningDisplayOff()
+    try:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            data = pv.read(path)
+    except Exception as e:  # readers raise anything from ValueError to OSError
+        raise UserError(f"{path}: cannot read mesh ({type(e).__name__}: {str(e).splitlines()[0][:120]})") from None
+    finally:
+        vtk.vtkObject.SetGlobalWarningDisplay(shown)
+    if any("error while reading" in str(w.message) for w in caught) or data.n_points == 0:
+        raise UserError(f"{path}: no mesh read (not a valid {path.suffix} file, or an empty one)")
+    return data
 
 
 def prepare(mesh: pv.PolyData, keep_uv: bool = True, source: str = "mesh") -> pv.PolyData:
