@@ -46,7 +46,7 @@ def build_atlas(levels: list[np.ndarray], pad: int = PAD) -> np.ndarray:
     Parameters
     ----------
     levels : list of numpy.ndarray
-        ``uint8`` (or any dtype) square images, ``size >> l`` wide.
+        Square images ``size >> l`` wide, grey ``(n, n)`` or with channels ``(n, n, c)``.
     pad : int
         Border width; each border holds the level's own texels wrapped around.
 
@@ -56,7 +56,7 @@ def build_atlas(levels: list[np.ndarray], pad: int = PAD) -> np.ndarray:
         Atlas of `atlas_shape`; unused texels are 255 (never sampled).
     """
     size = levels[0].shape[0]
-    atlas = np.full(atlas_shape(size, len(levels), pad), 255, dtype=levels[0].dtype)
+    atlas = np.full(atlas_shape(size, len(levels), pad) + levels[0].shape[2:], 255, dtype=levels[0].dtype)
     for lv, img in enumerate(levels):
         n = img.shape[0]
         x, y = level_origin(size, lv, pad)

@@ -115,7 +115,7 @@ def test_a_hand_edited_level_shows_as_edited(levels):
 
 def test_only_textures_with_weight_are_fetched():
     # Static: GLSL compilers may fold 0 * x, so no rendered picture can tell a skipped fetch from a
-    # wasted one; the skip is in the source or nowhere. (benchmarks/bench_preview.py times it.)
+    # wasted one; the skip is in the source or nowhere (benchmarks/bench_preview.py times it).
     import re
 
     from tamkit.render.glsl import shader_blocks
@@ -123,11 +123,10 @@ def test_only_textures_with_weight_are_fetched():
     code = "".join(c for _, _, c in shader_blocks("hatch"))
     blend = code[code.index("float hatchBlend(") :]
     blend = blend[: blend.index("return acc;")]
-    calls = re.findall(r"^\s*(.*hatchTone\(hatch(\d).*)$", blend, flags=re.M)
-    assert [int(k) for _, k in calls] == list(range(6))
-    names = ["w012.x", "w012.y", "w012.z", "w345.x", "w345.y", "w345.z"]
-    for line, k in calls:
-        assert line.startswith(f"if ({names[int(k)]} > 0.0)"), line
+    calls = re.findall(r"^\s*(.*hatchTone\(hatch([AB]).*)$", blend, flags=re.M)
+    assert [k for _, k in calls] == ["A", "B"]
+    for (line, _), w in zip(calls, ("w012", "w345"), strict=True):
+        assert line.startswith(f"if ({w}.x + {w}.y + {w}.z > 0.0) acc += dot({w}, hatchTone("), line
 
 
 def test_outline_only_when_asked(levels):

@@ -29,12 +29,13 @@ from tamkit.render.options import PreviewOptions  # noqa: E402
 TONES = 6
 
 
-def grey_texture(rows_up: np.ndarray, *, mipmap: bool, repeat: bool) -> vtk.vtkTexture:
-    """A one-channel 8-bit texture; ``rows_up[0]`` is the row at t = 0 (the image's bottom row)."""
-    h, w = rows_up.shape
+def make_texture(rows_up: np.ndarray, *, mipmap: bool, repeat: bool) -> vtk.vtkTexture:
+    """An 8-bit texture from (h, w) or (h, w, c) data; ``rows_up[0]`` is the row at t = 0 (the image's bottom row)."""
+    h, w = rows_up.shape[:2]
     image = vtk.vtkImageData()
     image.SetDimensions(w, h, 1)
-    image.GetPointData().SetScalars(numpy_to_vtk(np.ascontiguousarray(rows_up).ravel(), deep=True))
+    data = np.ascontiguousarray(rows_up).reshape(h * w, -1)
+    image.GetPointData().SetScalars(numpy_to_vtk(data if data.shape[1] > 1 else data[:, 0], deep=True))
     tex = vtk.vtkTexture()
     tex.SetInputData(image)
     tex.SetInterpolate(True)
@@ -66,6 +67,8 @@ class HatchScene:
         self.levels = levels
         self.size = levels[0][0].shape[0]
         self.has_chain = all(len(t) == self.size.bit_length() for t in levels)
+        if not self.has_chain:  # GPU mips only: level 0 is all that is used
+            self.levels = [t[:1] for t in levels]
         self.options = options
         self.actor = plotter.add_mesh(mesh, color="white", smooth_shading=True, name="hatch", reset_camera=False)
         self.actor.GetProperty().SetInterpolationToPhong()
@@ -78,14 +81,16 @@ class HatchScene:
     # ------------------------------------------------------------------ textures and shader
 
     def _tone_textures(self, mips: str) -> list[vtk.vtkTexture]:
+        """``hatchA`` (tones 0–2 in R, G, B) and ``hatchB`` (tones 3–5): Praun's packing."""
         if mips not in self._textures:
+            packed = [
+                [np.flipud(np.stack([self.levels[t][j] for t in tones], axis=-1)) for j in range(len(self.levels[0]))]
+                for tones in ((0, 1, 2), (3, 4, 5))
+            ]
             if mips == "authored":
-                texs = [
-                    grey_texture(build_atlas([np.flipud(lv) for lv in tone]), mipmap=False, repeat=False)
-                    for tone in self.levels
-                ]
+                texs = [make_texture(build_atlas(chain), mipmap=False, repeat=False) for chain in packed]
             else:
-                texs = [grey_texture(np.flipud(tone[0]), mipmap=True, repeat=True) for tone in self.levels]
+                texs = [make_texture(chain[0], mipmap=True, repeat=True) for chain in packed]
             self._textures[mips] = texs
         return self._textures[mips]
 
@@ -95,8 +100,8 @@ class HatchScene:
         prop = self.actor.GetProperty()
         if o.mips != self._mips:
             prop.RemoveAllTextures()
-            for k, tex in enumerate(self._tone_textures(o.mips)):
-                prop.SetTexture(f"hatch{k}", tex)
+            for name, tex in zip(("hatchA", "hatchB"), self._tone_textures(o.mips), strict=True):
+                prop.SetTexture(name, tex)
             self._mips = o.mips
         defines = {"HATCH_PAD": PAD}
         if o.weights == "seed":

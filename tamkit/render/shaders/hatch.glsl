@@ -75,31 +75,31 @@ in vec3 hatchW012;
 in vec3 hatchW345;
 //@@include common
 
-// One level of a tone, bilinear, at wrapped texture coordinates f in [0, 1).
-float hatchLevel(sampler2D s, vec2 f, float level)
+// The six tones come packed as Praun packs them: tones 0-2 in the R, G, B of hatchA, tones 3-5
+// in hatchB. Neighbouring tones share a texture, so in four of the six bands one fetch per level
+// serves both weights.
+
+// One level of three tones, bilinear, at wrapped texture coordinates f in [0, 1).
+vec3 hatchLevel(sampler2D s, vec2 f, float level)
 {
-#ifdef HATCH_AUTHORED_MIPS
   float pad = float(HATCH_PAD);
   float n = hatchSize * exp2(-level);
   vec2 origin = level < 0.5 ? vec2(pad)
     : vec2(hatchSize + 3.0 * pad, hatchSize - hatchSize * exp2(1.0 - level) + 2.0 * pad * (level - 1.0) + pad);
-  return textureLod(s, (origin + f * n) / hatchAtlasSize, 0.0).r;
-#else
-  return textureLod(s, f, level).r;
-#endif
+  return textureLod(s, (origin + f * n) / hatchAtlasSize, 0.0).rgb;
 }
 
-// A tone at texture coordinates uv, trilinear between the two levels around lod.
-float hatchTone(sampler2D s, vec2 uv, vec2 dx, vec2 dy, float lod)
+// Three tones at texture coordinates uv, trilinear between the two levels around lod.
+vec3 hatchTone(sampler2D s, vec2 uv, float lod)
 {
 #ifdef HATCH_AUTHORED_MIPS
   vec2 f = fract(uv);
   float l0 = floor(lod);
   float t = lod - l0;
-  float v = hatchLevel(s, f, l0);
+  vec3 v = hatchLevel(s, f, l0);
   return t > 0.0 ? mix(v, hatchLevel(s, f, min(l0 + 1.0, hatchMaxLevel)), t) : v;
 #else
-  return textureGrad(s, uv, dx, dy).r;
+  return textureLod(s, uv, lod).rgb;  // the GPU's own mipmaps, trilinear
 #endif
 }
 
@@ -110,16 +110,12 @@ float hatchLod(vec2 dx, vec2 dy)
   return clamp(0.5 * log2(max(rho2, 1e-30)), 0.0, hatchMaxLevel);
 }
 
-// Sum of w_k * tone_k over the textures with a non-zero weight only.
-float hatchBlend(vec3 w012, vec3 w345, vec2 uv, vec2 dx, vec2 dy, float lod)
+// Sum of w_k * tone_k, fetching only the textures that hold a tone with a non-zero weight.
+float hatchBlend(vec3 w012, vec3 w345, vec2 uv, float lod)
 {
   float acc = 0.0;
-  if (w012.x > 0.0) acc += w012.x * hatchTone(hatch0, uv, dx, dy, lod);
-  if (w012.y > 0.0) acc += w012.y * hatchTone(hatch1, uv, dx, dy, lod);
-  if (w012.z > 0.0) acc += w012.z * hatchTone(hatch2, uv, dx, dy, lod);
-  if (w345.x > 0.0) acc += w345.x * hatchTone(hatch3, uv, dx, dy, lod);
-  if (w345.y > 0.0) acc += w345.y * hatchTone(hatch4, uv, dx, dy, lod);
-  if (w345.z > 0.0) acc += w345.z * hatchTone(hatch5, uv, dx, dy, lod);
+  if (w012.x + w012.y + w012.z > 0.0) acc += dot(w012, hatchTone(hatchA, uv, lod));
+  if (w345.x + w345.y + w345.z > 0.0) acc += dot(w345, hatchTone(hatchB, uv, lod));
   return acc;
 }
 
@@ -159,27 +155,22 @@ vec3 hatchLevelColour(float lod)
   float hatchLodShown;
 #ifdef HATCH_MESH_UV
   vec2 hatchUV = tcoordVCVSOutput * hatchTile;
-  vec2 hatchDx = dFdx(hatchUV), hatchDy = dFdy(hatchUV);
-  hatchLodShown = hatchLod(hatchDx, hatchDy);
-  hatchShade = hatchBlend(hatchWa, hatchWb, hatchUV, hatchDx, hatchDy, hatchLodShown) + hatchWhite;
+  hatchLodShown = hatchLod(dFdx(hatchUV), dFdy(hatchUV));
+  hatchShade = hatchBlend(hatchWa, hatchWb, hatchUV, hatchLodShown) + hatchWhite;
 #else
   // triplanar: project on the three object-space planes, blend by the normal
   vec3 hatchP = hatchPosMC * hatchTile;
   vec2 hatchUVx = hatchP.yz, hatchUVy = hatchP.xz, hatchUVz = hatchP.xy;
-  vec2 hatchDxx = dFdx(hatchUVx), hatchDyx = dFdy(hatchUVx);
-  vec2 hatchDxy = dFdx(hatchUVy), hatchDyy = dFdy(hatchUVy);
-  vec2 hatchDxz = dFdx(hatchUVz), hatchDyz = dFdy(hatchUVz);
+  float hatchLx = hatchLod(dFdx(hatchUVx), dFdy(hatchUVx));
+  float hatchLy = hatchLod(dFdx(hatchUVy), dFdy(hatchUVy));
+  float hatchLz = hatchLod(dFdx(hatchUVz), dFdy(hatchUVz));
   vec3 hatchB = pow(abs(normalize(hatchN + vec3(1e-30))), vec3(4.0));
-  hatchB /= max(hatchB.x + hatchB.y + hatchB.z, 1e-30);
-  float hatchLx = hatchLod(hatchDxx, hatchDyx);
-  float hatchLy = hatchLod(hatchDxy, hatchDyy);
-  float hatchLz = hatchLod(hatchDxz, hatchDyz);
   hatchB *= step(vec3(0.01), hatchB);  // planes that barely count are not sampled at all
   hatchB /= hatchB.x + hatchB.y + hatchB.z;
   hatchShade = hatchWhite;
-  if (hatchB.x > 0.0) hatchShade += hatchB.x * hatchBlend(hatchWa, hatchWb, hatchUVx, hatchDxx, hatchDyx, hatchLx);
-  if (hatchB.y > 0.0) hatchShade += hatchB.y * hatchBlend(hatchWa, hatchWb, hatchUVy, hatchDxy, hatchDyy, hatchLy);
-  if (hatchB.z > 0.0) hatchShade += hatchB.z * hatchBlend(hatchWa, hatchWb, hatchUVz, hatchDxz, hatchDyz, hatchLz);
+  if (hatchB.x > 0.0) hatchShade += hatchB.x * hatchBlend(hatchWa, hatchWb, hatchUVx, hatchLx);
+  if (hatchB.y > 0.0) hatchShade += hatchB.y * hatchBlend(hatchWa, hatchWb, hatchUVy, hatchLy);
+  if (hatchB.z > 0.0) hatchShade += hatchB.z * hatchBlend(hatchWa, hatchWb, hatchUVz, hatchLz);
   hatchLodShown = dot(hatchB, vec3(hatchLx, hatchLy, hatchLz));
 #endif
   vec3 hatchRGB = hatchShade * hatchTint;

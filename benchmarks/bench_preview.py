@@ -1,0 +1,187 @@
+"""Preview benchmarks: frame time against VTK's default shading, and tone error against time.
+
+    python benchmarks/bench_preview.py frame [--size 1920x1080] [--repeat 5]
+    python benchmarks/bench_preview.py error [--markdown FILE] [--plot FILE.png]
+
+``frame``: one window, one ~200k-triangle sphere (with UVs), the same camera; median time per
+frame of VTK's default shading and of tamkit's shader variants, all measured in this one run, and
+each variant's ratio to the default.
+
+``error``: a sphere under an orthographic camera, where the true normal of every pixel — and so
+its exact hatch tone — is known in closed form. Flat-grey textures (each tone's mean code value)
+take the texture out of it, so the rendered tone should equal ``tamkit.weights.shaded_tone`` of
+the true diffuse term. Mean and 99th-percentile absolute error per mesh resolution, for weights
+per vertex and per fragment, next to each one's frame time.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pyvista as pv
+from machine_info import machine  # benchmarks/ is on sys.path when run as a script
+
+from tamkit.builder import build_tam
+from tamkit.config import make_config
+from tamkit.render.meshes import prepare
+from tamkit.render.options import PreviewOptions
+from tamkit.render.scene import HatchScene, make_plotter, render_image
+from tamkit.weights import shaded_tone
+
+
+def frame_time(plotter: pv.Plotter, repeat: int) -> float:
+    render_image(plotter)  # compile shaders, upload textures
+    times = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        plotter.render()
+        plotter.render_window.WaitForCompletion()
+        times.append(time.perf_counter() - t)
+    return statistics.median(times)
+
+
+def sphere(theta: int) -> pv.PolyData:
+    return prepare(pv.Sphere(theta_resolution=theta, phi_resolution=theta // 2).texture_map_to_sphere())
+
+
+def look(plotter: pv.Plotter, parallel: bool = False) -> None:
+    plotter.camera_position = [(0, 0, 3), (0, 0, 0), (0, 1, 0)]
+    plotter.camera.parallel_projection = parallel
+    plotter.camera.parallel_scale = 0.55
+    if not parallel:
+        plotter.camera.view_angle = 25.0
+
+
+def bench_frame(size: tuple[int, int], repeat: int) -> str:
+    levels = build_tam(make_config(size=512)).images
+    mesh = sphere(450)
+    rows = []
+    pl = make_plotter(size, off_screen=True)
+    pl.add_mesh(mesh, color="white", smooth_shading=True)
+    look(pl)
+    base = frame_time(pl, repeat)
+    pl.close()
+    rows.append(("VTK default shading (Phong, one light)", base))
+    variants = [
+        ("tamkit, fragment weights, authored mips", {}),
+        ("tamkit, vertex weights, authored mips", {"weights_at": "vertex"}),
+        ("tamkit, fragment weights, GPU mips", {"mips": "auto"}),
+        ("tamkit, with outline pass", {"outline_width": 0.01}),
+    ]
+    for name, opts in variants:
+        pl = make_plotter(size, off_screen=True)
+        HatchScene(pl, mesh, levels, PreviewOptions(**{"outline_width": 0.0, **opts}))
+        look(pl)
+        rows.append((name, frame_time(pl, repeat)))
+        pl.close()
+    lines = [
+        f"Machine: {machine()}; renderer: Mesa llvmpipe through EGL (no GPU).",
+        "",
+        f"Command: `python benchmarks/bench_preview.py frame --size {size[0]}x{size[1]} --repeat {repeat}`; "
+        f"sphere of {mesh.n_cells} triangles with UVs, tile factor 1, median of {repeat} frames after a warm-up.",
+        "",
+        "| shading | frame, median | ratio to default |",
+        "|---|---:|---:|",
+    ]
+    lines += [f"| {n} | {t * 1000:.0f} ms | {t / base:.2f} |" for n, t in rows]
+    return "\n".join(lines) + "\n"
+
+
+def bench_error(plot: Path | None, repeat: int) -> str:
+    tam = build_tam(make_config(size=64))
+    means = np.array([t[0].mean() / 255 for t in tam.images])
+    flat = [[np.full_like(lv, round(255 * m)) for lv in tone] for tone, m in zip(tam.images, means, strict=True)]
+    means = np.array([round(255 * m) / 255 for m in means])
+    light = np.array([0.4, 0.5, 0.75])
+    light /= np.linalg.norm(light)
+    n_px = 400
+    r = 0.5
+    results = []
+    for theta in (8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256):
+        mesh = sphere(theta)
+        for at in ("vertex", "fragment"):
+            pl = make_plotter((n_px, n_px), off_screen=True)
+            HatchScene(pl, mesh, flat, PreviewOptions(outline_width=0.0, light_dir=tuple(light), weights_at=at))
+            look(pl, parallel=True)
+            img = render_image(pl)[..., 0].astype(np.float64) / 255
+            ft = frame_time(pl, repeat)
+            pl.close()
+            # pixel centres in world units; the camera looks down -Z with +Y up, rows top first
+            c = (np.arange(n_px) + 0.5) / n_px * 2 * 0.55 - 0.55
+            x, y = np.meshgrid(c, -c)
+            rr = x * x + y * y
+            inside = rr < (0.97 * r) ** 2  # skip the silhouette, where mesh and sphere differ
+            z = np.sqrt(np.maximum(r * r - rr, 0))
+            diff = np.clip((x * light[0] + y * light[1] + z * light[2]) / r, 0, 1)
+            err = np.abs(img - shaded_tone(diff, means))[inside]
+            results.append((theta, mesh.n_cells, at, float(err.mean()), float(np.percentile(err, 99)), ft))
+            print(
+                f"{mesh.n_cells:7d} tris {at:8s} mean {err.mean():.4f} p99 {np.percentile(err, 99):.4f} "
+                f"{ft * 1000:.1f} ms",
+                file=sys.stderr,
+            )
+    if plot is not None:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        fig, ax = plt.subplots(figsize=(6.4, 4.2), dpi=110)
+        for at, mark in (("vertex", "o-"), ("fragment", "s-")):
+            rs = [x for x in results if x[2] == at]
+            ax.loglog([x[5] * 1000 for x in rs], [x[3] for x in rs], mark, label=f"weights per {at}")
+            for x in rs[::2]:
+                ax.annotate(
+                    f"{x[1] // 1000 or x[1]}{'k' if x[1] >= 1000 else ''}",
+                    (x[5] * 1000, x[3]),
+                    textcoords="offset points",
+                    xytext=(4, 4),
+                    fontsize=7,
+                )
+        ax.axhline(0.5 / 255, color="gray", lw=0.8, ls=":", label="8-bit rounding (half a code)")
+        ax.set_xlabel(f"frame time, ms ({n_px}x{n_px}, llvmpipe)")
+        ax.set_ylabel("mean |tone error| (code value / 255)")
+        ax.set_title("Hatch tone on a sphere vs. the closed-form reference\n(labels: triangles)", fontsize=10)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(plot)
+    lines = [
+        f"Machine: {machine()}; renderer: Mesa llvmpipe through EGL.",
+        "",
+        f"Command: `python benchmarks/bench_preview.py error --plot FILE`; {n_px}x{n_px} window, orthographic, "
+        f"light {np.round(light, 3).tolist()}, flat textures at the default TAM's mean code values, frame time the "
+        f"median of {repeat} frames.",
+        "",
+        "| triangles | weights | mean error | 99th pct error | frame |",
+        "|---:|---|---:|---:|---:|",
+    ]
+    lines += [f"| {n} | {at} | {m:.4f} | {p:.4f} | {ft * 1000:.1f} ms |" for _, n, at, m, p, ft in results]
+    return "\n".join(lines) + "\n"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("what", choices=["frame", "error"])
+    ap.add_argument("--size", default="1920x1080")
+    ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--plot", type=Path)
+    ap.add_argument("--markdown", type=Path)
+    args = ap.parse_args()
+    if args.what == "frame":
+        w, h = (int(v) for v in args.size.split("x"))
+        text = bench_frame((w, h), args.repeat)
+    else:
+        text = bench_error(args.plot, args.repeat)
+    print(text)
+    if args.markdown:
+        args.markdown.write_text(text)
+
+
+if __name__ == "__main__":
+    main()
