@@ -4,7 +4,7 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test lint bench figures clean
+.PHONY: demo test lint bench figures clean sysdeps
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -12,13 +12,22 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e '.[dev]'
 	touch $(STAMP)
 
-## demo: set up, generate the default TAM (6 tones x 512 px, every level) and its report into demo/
-demo: $(STAMP)
+## sysdeps: Mesa's EGL/GL for offscreen rendering, installed with apt-get when missing and root
+sysdeps:
+	@if ldconfig -p 2>/dev/null | grep -q 'libEGL.so.1'; then :; \
+	elif [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+	    libegl1 libgl1 libgles2 libegl-mesa0 libgl1-mesa-dri >/dev/null; \
+	else echo "note: no libEGL found; the preview needs Mesa's EGL (Debian: libegl1 libegl-mesa0 libgl1-mesa-dri)"; fi
+
+## demo: set up, generate the default TAM (6 tones x 512 px, every level), its report, and a preview
+demo: $(STAMP) sysdeps
 	$(BIN)/tamkit generate --out demo/tam
-	@echo "open demo/tam/report.html"
+	$(BIN)/tamkit preview demo/tam --mesh torus --screenshot demo/preview.png
+	@echo "open demo/tam/report.html and demo/preview.png"
 
 ## test: set up and run the test suite
-test: $(STAMP)
+test: $(STAMP) sysdeps
 	$(BIN)/python -m pytest
 
 ## lint: ruff, as CI runs it
@@ -26,12 +35,14 @@ lint: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
 
-## bench: generator speed, memory and accuracy at 256, 512, 1024 (results go in docs/benchmarks.md)
-bench: $(STAMP)
+## bench: generator and preview benchmarks (results go in docs/benchmarks.md and docs/preview.md)
+bench: $(STAMP) sysdeps
 	$(BIN)/python benchmarks/bench_generate.py
+	$(BIN)/python benchmarks/bench_preview.py frame
+	$(BIN)/python benchmarks/bench_preview.py error --plot docs/images/preview_error_vs_time.png
 
 ## figures: regenerate the pictures in docs/ and README.md
-figures: $(STAMP)
+figures: $(STAMP) sysdeps
 	$(BIN)/python docs/make_figures.py
 
 clean:

@@ -143,7 +143,7 @@ def bench_error(plot: Path | None, repeat: int) -> str:
                     xytext=(4, 4),
                     fontsize=7,
                 )
-        ax.axhline(0.5 / 255, color="gray", lw=0.8, ls=":", label="8-bit rounding (half a code)")
+        ax.axhline(0.25 / 255, color="gray", lw=0.8, ls=":", label="mean 8-bit rounding error (1/4 code)")
         ax.set_xlabel(f"frame time, ms ({n_px}x{n_px}, llvmpipe)")
         ax.set_ylabel("mean |tone error| (code value / 255)")
         ax.set_title("Hatch tone on a sphere vs. the closed-form reference\n(labels: triangles)", fontsize=10)

@@ -64,6 +64,69 @@ def screenshot(page: Path, out: Path, height: int) -> bool:
     return True
 
 
+def preview_figures(tam: Path) -> None:
+    """Screenshots of the preview: every built-in mesh, seed vs continuous weights, authored vs GPU mips."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from tamkit.folder import read_tam_folder
+    from tamkit.hatchset import grey_levels
+    from tamkit.render.meshes import BUILTIN, load_mesh
+    from tamkit.render.options import PreviewOptions
+    from tamkit.render.preview import render_preview
+    from tamkit.render.scene import HatchScene, make_plotter, render_image
+    from tamkit.weights import shaded_tone
+
+    levels = grey_levels(read_tam_folder(tam), 6, need_chain=True)
+    opts = PreviewOptions(tile_factor=2.0)
+    shots = [render_preview(levels, name, opts, (320, 320)) for name in BUILTIN]
+    write_rgb(IMAGES / "preview_meshes.png", np.hstack(shots))
+
+    # seed vs continuous: the same sphere, and the tone each gives against diff
+    seed = render_preview(levels, "sphere", PreviewOptions(weights="seed"), (360, 360))
+    cont = render_preview(levels, "sphere", PreviewOptions(weights="continuous"), (360, 360))
+    write_rgb(IMAGES / "preview_seed_vs_continuous.png", np.hstack([seed, np.full((360, 8, 3), 255, np.uint8), cont]))
+    means = np.array([tone[0].mean() / 255 for tone in levels])
+    d = np.linspace(0, 1, 2001)
+    fig, ax = plt.subplots(figsize=(6.4, 3.2), dpi=110)
+    ax.plot(d, shaded_tone(d, means, "seed"), label="seed (published table)", color="#c33")
+    ax.plot(d, shaded_tone(d, means, "continuous"), label="continuous (w0 = 6 - hf)", color="#236", ls="--")
+    for k in range(1, 7):
+        ax.axvline(k / 7, color="#ddd", lw=0.8, zorder=0)
+    ax.set_xlabel("diff = max(0, n . l)   (band edges at k/7)")
+    ax.set_ylabel("mean code value shown")
+    ax.legend(fontsize=8, loc="lower right")
+    ax.set_title("Tone against lighting with the default TAM", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(IMAGES / "weights_seed_vs_continuous.png")
+    plt.close(fig)
+
+    # a receding plane: the TAM's own levels against GPU-generated ones, and which level is shown
+    mesh = load_mesh("plane", resolution=1)
+    hf = 2.5
+    light = (float(np.sqrt(1 - (hf / 7) ** 2)), 0.0, hf / 7)
+    row = []
+    for o in (
+        PreviewOptions(mips="authored", tile_factor=12, light_dir=light, outline_width=0),
+        PreviewOptions(mips="auto", tile_factor=12, light_dir=light, outline_width=0),
+        PreviewOptions(mips="authored", tile_factor=12, light_dir=light, outline_width=0, mip_view=True),
+    ):
+        pl = make_plotter((400, 300), off_screen=True)
+        HatchScene(pl, mesh, levels, o)
+        pl.camera_position = [(0, -0.58, 0.09), (0, 0.05, -0.06), (0, 0, 1)]
+        pl.camera.view_angle = 50
+        row.append(render_image(pl))
+        pl.close()
+    gap = np.full((300, 8, 3), 255, np.uint8)
+    write_rgb(IMAGES / "preview_mips_receding.png", np.hstack([row[0], gap, row[1], gap, row[2]]))
+
+
+def write_rgb(path: Path, rgb: np.ndarray) -> None:
+    write_png(path, np.ascontiguousarray(rgb))
+
+
 def main() -> None:
     IMAGES.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory() as tmp:
@@ -72,6 +135,7 @@ def main() -> None:
         write_png(IMAGES / "tones_pencil.png", strip(tam, 6))
         shutil.copy(tam / "contact_sheet.png", IMAGES / "contact_sheet.png")
         screenshot(tam / "report.html", IMAGES / "report.png", 1700)
+        preview_figures(tam)
         ink = Path(tmp) / "ink"
         generate_folder(make_config(style="ink"), ink)
         write_png(IMAGES / "tones_ink.png", strip(ink, 6))
