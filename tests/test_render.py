@@ -230,3 +230,55 @@ def test_bad_preview_options():
     with pytest.raises(UserError, match="--color"):
         make_options(color="2,3,400")
     assert make_options(color="#ff8000").color == (1.0, 128 / 255, 0.0)
+
+
+@pytest.mark.parametrize("k", range(1, 7))
+def test_rendered_tone_is_continuous_across_each_band_edge(plane, k):
+    eps = 1e-5 * 7  # in hf: a step far below the 8-bit output's resolution
+    shots = [
+        plane.shade(light_dir=light_for(k + s), weights="continuous", tile_factor=1.0).mean() for s in (-eps, 0.0, eps)
+    ]
+    assert max(shots) - min(shots) <= 1 / 255
+
+
+def test_window_keys_change_the_scene(levels, monkeypatch, tmp_path):
+    from tamkit.render.interactive import bind_keys
+    from tamkit.render.keys import KEYS
+
+    monkeypatch.chdir(tmp_path)
+    mesh = load_mesh("sphere", resolution=12)
+    pl = make_plotter((64, 64), off_screen=True)
+    try:
+        scene = HatchScene(pl, mesh, levels, PreviewOptions())
+        frame_camera(pl, mesh)
+        render_image(pl)
+        bind_keys(scene, 0.01)
+        keys = pl.iren._key_press_event_callbacks
+
+        def press(key):
+            for cb in keys[key]:
+                cb()
+
+        press("k")
+        assert scene.options.weights == "seed"
+        press("n")
+        assert scene.options.weights_at == "vertex"
+        press("m")
+        assert scene.options.mips == "auto"
+        press("l")
+        assert scene.options.mip_view
+        press("o")
+        assert scene.outline is None and scene.options.outline_width == 0
+        press("o")
+        assert scene.outline is not None
+        before = scene.options.light_unit
+        press("Right")
+        press("bracketright")
+        after = scene.options.light_unit
+        assert before != after and abs(np.linalg.norm(after) - 1) < 1e-9
+        press("i")
+        assert (tmp_path / "tamkit-preview-0.png").exists()
+        listed = {k for k, _ in KEYS}
+        assert {"o", "k", "n", "m", "l", "i"} <= listed
+    finally:
+        pl.close()

@@ -24,6 +24,12 @@ def _rotate(v: tuple[float, float, float], yaw: float, pitch: float) -> tuple[fl
 
 def run(scene: HatchScene, outline_width: float) -> None:
     """Open the window and handle keys until it is closed."""
+    bind_keys(scene, outline_width)
+    scene.plotter.show(title="tamkit preview")
+
+
+def bind_keys(scene: HatchScene, outline_width: float) -> None:
+    """Add the `KEYS` handlers and the on-screen key list and status line to the scene's plotter."""
     pl = scene.plotter
     status = {"shot": 0}
 
@@ -74,4 +80,3 @@ def run(scene: HatchScene, outline_width: float) -> None:
     pl.add_key_event("i", shot)
     pl.add_text(HELP, position="upper_left", font_size=8, color="gray", name="keys")
     pl.add_text(caption(), position="lower_left", font_size=9, color="black", name="status")
-    pl.show(title="tamkit preview")
