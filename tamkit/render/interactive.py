@@ -9,7 +9,7 @@ import numpy as np
 
 from tamkit.images import write_png
 from tamkit.render.keys import KEYS
-from tamkit.render.scene import HatchScene, render_image
+from tamkit.render.scene import HatchScene
 
 HELP = "\n".join(f"{k:>10}  {v}" for k, v in KEYS)
 
@@ -37,7 +37,7 @@ def bind_keys(scene: HatchScene, outline_width: float) -> None:
         o = scene.options
         return (
             f"weights {o.weights} per {o.weights_at} | mips {o.mips}{' (tinted)' if o.mip_view else ''} | "
-            f"outline {'on' if o.outline_width > 0 else 'off'} | light {np.round(o.light_unit, 2).tolist()}"
+            f"outline {'on' if o.outline_width > 0 else 'off'};  light {np.round(o.light_unit, 2).tolist()}"
         )
 
     def refresh() -> None:
@@ -64,7 +64,8 @@ def bind_keys(scene: HatchScene, outline_width: float) -> None:
         while Path(f"tamkit-preview-{status['shot']}.png").exists():
             status["shot"] += 1
         path = Path(f"tamkit-preview-{status['shot']}.png")
-        write_png(path, render_image(pl))
+        pl.render()  # the window is live: no show() here, unlike render_image
+        write_png(path, np.asarray(pl.screenshot(return_img=True)))
         print(f"saved {path}")
 
     step = math.radians(15)
