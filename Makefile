@@ -4,7 +4,7 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test lint bench figures clean sysdeps
+.PHONY: demo test lint bench figures clean sysdeps testdeps
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -20,6 +20,18 @@ sysdeps:
 	    libegl1 libgl1 libgles2 libegl-mesa0 libgl1-mesa-dri >/dev/null; \
 	else echo "note: no libEGL found; the preview needs Mesa's EGL (Debian: libegl1 libegl-mesa0 libgl1-mesa-dri)"; fi
 
+## testdeps: what only the tests need: the npm readers of exports, headless Chromium for the three.js page
+testdeps: sysdeps tests/js/node_modules/.installed
+	@if command -v chromium >/dev/null || command -v chromium-browser >/dev/null; then :; \
+	elif [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+	    chromium >/dev/null; \
+	else echo "note: no chromium found; the three.js page test will be skipped"; fi
+
+tests/js/node_modules/.installed: tests/js/package.json tests/js/package-lock.json
+	@if command -v npm >/dev/null; then cd tests/js && npm ci --silent --no-audit --no-fund && touch node_modules/.installed; \
+	else echo "note: no npm found; the tests that read exports with npm readers will be skipped"; fi
+
 ## demo: set up, generate the default TAM (6 tones x 512 px, every level), its report, and a preview
 demo: $(STAMP) sysdeps
 	$(BIN)/tamkit generate --out demo/tam
@@ -27,7 +39,7 @@ demo: $(STAMP) sysdeps
 	@echo "open demo/tam/report.html and demo/preview.png"
 
 ## test: set up and run the test suite
-test: $(STAMP) sysdeps
+test: $(STAMP) testdeps
 	$(BIN)/python -m pytest
 
 ## lint: ruff, as CI runs it

@@ -14,6 +14,7 @@ import click
 
 from tamkit import __version__
 from tamkit.errors import UserError
+from tamkit.export_formats import FORMATS as EXPORT_FORMATS
 from tamkit.render.keys import KEYS as PREVIEW_KEYS
 
 
@@ -47,6 +48,11 @@ def _progress_enabled(quiet: bool) -> bool:
     "(L* 92 ... 22), or L* values light to dark, e.g. 90,75,60,45,30,15.  [default: reference]",
 )
 @click.option("--style", help="Stroke style: pencil or ink.  [default: pencil]")
+@click.option(
+    "--export",
+    "export_formats",
+    help="Also export for engines into OUT/export/: formats as for 'tamkit export --format', e.g. dds,ktx2,unity.",
+)
 @click.option("--force", is_flag=True, help="Replace an output folder that is not a tamkit set.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bar or summary.")
 def generate(
@@ -57,6 +63,7 @@ def generate(
     seed: int | None,
     ladder: str | None,
     style: str | None,
+    export_formats: str | None,
     force: bool,
     quiet: bool,
 ) -> None:
@@ -71,6 +78,11 @@ def generate(
 
     file_values = load_config_file(config) if config is not None else None
     cfg = make_config(file_values, size=size, tones=tones, seed=seed, ladder=ladder, style=style)
+    export = None
+    if export_formats is not None:
+        from tamkit.export import parse_formats
+
+        export = parse_formats(export_formats, option="--export")
     start = time.perf_counter()
     if _progress_enabled(quiet):
         from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
@@ -88,9 +100,9 @@ def generate(
             def progress(tone: int, level: int, done: int) -> None:
                 bar.update(task, completed=done, description=f"tone {tone} level {level}")
 
-            result = generate_folder(cfg, out, force, progress)
+            result = generate_folder(cfg, out, force, progress, export)
     else:
-        result = generate_folder(cfg, out, force)
+        result = generate_folder(cfg, out, force, export=export)
     if not quiet:
         s = result.report["summary"]
         print(
@@ -147,6 +159,34 @@ def measure(
         print(f"  tone {f['tone']} level {f['level']} ({f['size'][0]}x{f['size'][1]}): {f['kind']}: {f['detail']}")
     if len(flags) > 20:
         print(f"  … and {len(flags) - 20} more (see the report)")
+
+
+@app.command(epilog="Formats:\n\n\b\n" + "\n".join(f"  {k:<11} {v}" for k, v in EXPORT_FORMATS.items()))
+@click.argument("tam_dir", type=click.Path(path_type=Path))
+@click.option(
+    "--out",
+    "-o",
+    type=click.Path(path_type=Path),
+    required=True,
+    help="Output folder (created; an earlier tamkit export there is replaced).",
+)
+@click.option("--format", "formats", required=True, help="Comma-separated formats, e.g. dds,ktx2,unity (below).")
+@click.option("--force", is_flag=True, help="Replace an output folder that is not a tamkit export.")
+@click.option("--quiet", "-q", is_flag=True, help="Print nothing.")
+def export(tam_dir: Path, out: Path, formats: str, force: bool, quiet: bool) -> None:
+    """Export a TAM for engines with its authored mip levels intact: DDS, KTX2, packed, PNG, templates.
+
+    Writes one folder per format and OUT/export.json (tone order, levels, colour space, per-engine
+    import notes). The textures are data for the seed's gamma-space shader: import them without
+    sRGB decoding.
+    """
+    from tamkit.export import parse_formats
+    from tamkit.pipeline import export_tam
+
+    manifest = export_tam(tam_dir, out, parse_formats(formats), force)
+    if not quiet:
+        n = sum(len(v) for v in manifest["files"].values())
+        print(f"wrote {out}: {n} files ({', '.join(manifest['formats'])}); see {out / 'export.json'}")
 
 
 @app.command(epilog="Keys in the window:\n\n\b\n" + "\n".join(f"  {k:>10}  {v}" for k, v in PREVIEW_KEYS))

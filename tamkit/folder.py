@@ -60,17 +60,18 @@ def is_tam_folder(path: Path) -> bool:
         return False
 
 
-def check_output_folder(out: Path, force: bool) -> None:
-    """Refuse an output path that is a file, or a non-empty folder that is not a tamkit set.
+def check_output_folder(out: Path, force: bool, is_ours=is_tam_folder, what: str = "a tamkit set") -> None:
+    """Refuse an output path that is a file, or a non-empty folder that is not ours to replace.
 
-    Called before any work, so a refused run has written nothing.
+    Called before any work, so a refused run has written nothing. ``is_ours`` tells a folder this
+    kind of run may replace (by default: a tamkit set).
     """
     out = Path(out)
     if out.exists() or out.is_symlink():
         if not out.is_dir():
             raise UserError(f"{out}: exists and is not a folder")
-        if not force and any(out.iterdir()) and not is_tam_folder(out):
-            raise UserError(f"{out}: folder exists and is not a tamkit set (use --force to replace it)")
+        if not force and any(out.iterdir()) and not is_ours(out):
+            raise UserError(f"{out}: folder exists and is not {what} (use --force to replace it)")
 
 
 @contextlib.contextmanager

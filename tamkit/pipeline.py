@@ -6,6 +6,7 @@ the same way, it can do through here.
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -14,8 +15,16 @@ from tamkit.analysis import RandomPlacement
 from tamkit.builder import ProgressCallback, Tam, ToneUnreachableError, build_tam
 from tamkit.config import TamConfig
 from tamkit.errors import UserError
-from tamkit.folder import atomic_folder, check_output_folder, hatch_set_of, write_tam_files
-from tamkit.hatchset import load_hatch_set
+from tamkit.export import export_files, is_export_folder
+from tamkit.folder import (
+    atomic_folder,
+    check_output_folder,
+    hatch_set_of,
+    is_tam_folder,
+    read_tam_folder,
+    write_tam_files,
+)
+from tamkit.hatchset import grey_levels, load_hatch_set
 from tamkit.measure import measure_set
 from tamkit.report import report_files
 
@@ -31,7 +40,11 @@ class GenerateResult:
 
 
 def generate_folder(
-    config: TamConfig, out: Path, force: bool = False, progress: ProgressCallback | None = None
+    config: TamConfig,
+    out: Path,
+    force: bool = False,
+    progress: ProgressCallback | None = None,
+    export: list[str] | None = None,
 ) -> GenerateResult:
     """Build a TAM and write its folder (images, mips, strokes, manifest, report) atomically.
 
@@ -46,6 +59,8 @@ def generate_folder(
         Replace a non-empty folder that is not a tamkit set.
     progress : callable, optional
         Passed to `tamkit.builder.build_tam`.
+    export : list of str, optional
+        Export formats (`tamkit.export.FORMATS`) to write into ``out/export/`` as well.
 
     Raises
     ------
@@ -65,6 +80,9 @@ def generate_folder(
         manifest = write_tam_files(tmp, tam)
         for name, data in report_files(report, hatch_set, f"tamkit TAM — {Path(out).name}").items():
             (tmp / name).write_bytes(data)
+        if export:
+            source = {"tam": "..", "seed": config.seed, "ladder": list(config.ladder)}
+            write_files(tmp / "export", export_files(tam.images, export, source))
     return GenerateResult(tam=tam, manifest=manifest, report=report, out=Path(out))
 
 
@@ -114,3 +132,34 @@ def measure_paths(
             tmp_json.unlink(missing_ok=True)
             raise UserError(f"{json_file}: cannot write ({e.strerror})") from None
     return report
+
+
+def write_files(folder: Path, files: dict[str, bytes]) -> None:
+    """Write ``{relative path: bytes}`` under a folder, creating sub-folders."""
+    for rel, data in files.items():
+        path = folder / rel
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_bytes(data)
+
+
+def export_tam(tam_dir: Path, out: Path, formats: list[str], force: bool = False) -> dict[str, Any]:
+    """Export a tamkit folder for engines (see `tamkit.export`); returns the export manifest.
+
+    Raises
+    ------
+    UserError
+        Not a tamkit folder, an incomplete chain (missing level, wrong size, non-square,
+        non-power-of-two), or an output path that is a file or a foreign non-empty folder.
+    """
+    check_output_folder(out, force, is_ours=is_export_folder, what="a tamkit export")
+    if not tam_dir.is_dir():
+        raise UserError(f"{tam_dir}: no such folder")
+    if not is_tam_folder(tam_dir):
+        raise UserError(f"{tam_dir}: not a tamkit folder (no tam.json of ours)")
+    hatch_set = read_tam_folder(tam_dir)
+    levels = grey_levels(hatch_set, len(hatch_set.tones), need_chain=True)
+    source = {"tam": tam_dir.name, "seed": hatch_set.meta.get("seed"), "ladder": hatch_set.targets}
+    files = export_files(levels, formats, source)
+    with atomic_folder(out) as tmp:
+        write_files(tmp, files)
+    return json.loads(files["export.json"])
