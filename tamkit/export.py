@@ -24,7 +24,7 @@ from tamkit.ktx2 import encode_ktx2
 
 MANIFEST = "export.json"
 
-_NEEDS = {"threejs": ("ktx2",), "godot": (), "unity": ()}
+_NEEDS = {"threejs": ("ktx2",)}  # formats another one needs: the page loads the KTX2 files
 
 ENGINE_NOTES = {
     "unity": "Import the .dds files (dds/): Unity's DDS importer keeps the file's own mip chain. Leave sRGB off "

@@ -15,6 +15,7 @@ import numpy as np
 
 from tamkit.errors import UserError
 from tamkit.images import read_image
+from tamkit.tone import code_of_image
 
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".tif", ".tiff", ".bmp", ".tga", ".webp")
 
@@ -168,8 +169,6 @@ def grey_levels(hatch_set: HatchSet, tones: int, need_chain: bool) -> list[list[
         for j, li in enumerate(levels if need_chain else levels[:1]):
             img = li.image
             if img.ndim == 3:  # colour: use the luma code, as measured
-                from tamkit.tone import code_of_image
-
                 img = np.clip(np.round(code_of_image(img) * 255), 0, 255).astype(np.uint8)
             elif img.dtype != np.uint8:
                 img = (img.astype(np.uint32) * 255 // np.iinfo(img.dtype).max).astype(np.uint8)
