@@ -322,7 +322,8 @@ def make_config(file_values: dict[str, Any] | None = None, **cli: Any) -> TamCon
         _require_int("candidates", candidates[1], 1, 100000),
     )
     scales = _require_int("goodness_scales", values.get("goodness_scales", 4), 0, 4)
-    min_stroke = _check_size("min_stroke_size", values.get("min_stroke_size", 16))
+    # the default, 16 px, is lowered to the texture's own size for textures smaller than that
+    min_stroke = _check_size("min_stroke_size", values.get("min_stroke_size", min(16, size)))
     if min_stroke > size:
         raise UserError(f"min_stroke_size: {min_stroke} exceeds size {size}")
 

@@ -150,3 +150,24 @@ def test_bundled_configs_build(name):
     tam = build_tam(cfg)
     for k, levels in enumerate(tam.images):
         assert all(abs(measure_tone(img).L - cfg.ladder[k]) <= 0.5 for img in levels)
+
+
+@pytest.mark.parametrize(
+    ("size", "ladder", "style"),
+    [(8, "reference", "pencil"), (64, "99.9,50", "pencil"), (64, "50,0.1", "pencil"), (32, "99.9,0.1", "ink")],
+)
+def test_extreme_sizes_and_targets_hold_their_tone(size, ladder, style):
+    cfg = make_config(size=size, ladder=ladder, style=style)
+    tam = build_tam(cfg)
+    for k, levels in enumerate(tam.images):
+        for j, img in enumerate(levels):
+            assert abs(measure_tone(img).L - cfg.ladder[k]) <= 0.5, (k, j)
+
+
+def test_sixteen_tones_are_nested_and_on_target():
+    cfg = make_config(size=32, tones=16)
+    tam = build_tam(cfg)
+    for k, levels in enumerate(tam.images):
+        assert all(abs(measure_tone(img).L - cfg.ladder[k]) <= 0.5 for img in levels)
+        if k:
+            assert all((d <= lt).all() for lt, d in zip(tam.images[k - 1], levels, strict=True))

@@ -77,3 +77,8 @@ def test_config_file_errors(tmp_path):
     good.write_text('size = 64\nstyle = "ink"\n[stroke]\nwidth = 2.5\n')
     cfg = make_config(load_config_file(good))
     assert cfg.size == 64 and cfg.style.name == "ink" and cfg.style.width == 2.5
+
+
+def test_small_sizes_lower_the_default_min_stroke_size():
+    assert make_config(size=8).min_stroke_size == 8
+    assert make_config(size=1024).min_stroke_size == 16
