@@ -4,7 +4,7 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test lint bench figures clean sysdeps testdeps
+.PHONY: demo test lint bench accuracy figures clean sysdeps testdeps
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -52,6 +52,10 @@ bench: $(STAMP) sysdeps
 	$(BIN)/python benchmarks/bench_generate.py
 	$(BIN)/python benchmarks/bench_preview.py frame
 	$(BIN)/python benchmarks/bench_preview.py error --plot docs/images/preview_error_vs_time.png
+
+## accuracy: error against run time for the generator and the preview -> docs/accuracy-vs-time.md
+accuracy: $(STAMP) sysdeps
+	$(BIN)/python benchmarks/accuracy_vs_time.py
 
 ## figures: regenerate the pictures in docs/ and README.md
 figures: $(STAMP) sysdeps

@@ -185,3 +185,71 @@ def main() -> None:
 
 if __name__ == "__main__":
     main()
+
+
+def bench_drift(plot: Path | None) -> str:
+    """Tone of a receding plane against distance, with the TAM's own levels and with GPU-made ones.
+
+    The plane is lit so that one texture (tone 2) has all the weight; each band of image rows,
+    nearest first, is averaged in linear light (decoded from the displayed codes), so a band's
+    L* is the tone an eye sees there. It should stay at the tone's target at every distance.
+    """
+    from tamkit.config import make_config as cfg_of
+    from tamkit.render.meshes import load_mesh
+    from tamkit.tone import CODE_TO_Y, lightness_from_luminance
+
+    cfg = cfg_of()
+    levels = build_tam(cfg).images
+    hf, tone = 3.0, 2
+    light = (float(np.sqrt(1 - (hf / 7) ** 2)), 0.0, hf / 7)
+    mesh = load_mesh("plane", resolution=1)
+    bands = 8
+    curves = {}
+    for mips in ("authored", "auto"):
+        pl = make_plotter((480, 360), off_screen=True)
+        HatchScene(pl, mesh, levels, PreviewOptions(mips=mips, tile_factor=12, light_dir=light, outline_width=0))
+        pl.set_background("magenta")
+        pl.camera_position = [(0, -0.58, 0.09), (0, 0.05, -0.06), (0, 0, 1)]
+        pl.camera.view_angle = 50
+        img = render_image(pl)
+        pl.close()
+        plane = ~((img[..., 0] > 250) & (img[..., 1] < 5) & (img[..., 2] > 250))
+        rows = np.flatnonzero(plane.mean(axis=1) > 0.99)  # rows fully on the plane, top = far
+        edges = np.linspace(rows.max() + 1, rows.min(), bands + 1).astype(int)  # nearest band first
+        out = []
+        for b in range(bands):
+            r0, r1 = edges[b + 1], edges[b]
+            y = CODE_TO_Y[img[r0:r1, :, 1]].mean()
+            out.append(float(lightness_from_luminance(y)))
+        curves[mips] = out
+    target = cfg.ladder[tone]
+    if plot is not None:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        fig, ax = plt.subplots(figsize=(6.4, 3.4), dpi=110)
+        x = np.arange(1, bands + 1)
+        ax.plot(x, curves["authored"], "o-", label="TAM's own levels (--mips authored)")
+        ax.plot(x, curves["auto"], "s-", label="GPU-made levels (--mips auto)")
+        ax.axhline(target, color="#c22", ls=":", label=f"tone {tone}'s target, L* {target:g}")
+        ax.set_xlabel("band of the receding plane (1 = nearest)")
+        ax.set_ylabel("L* seen (mean linear luminance)")
+        ax.legend(fontsize=8)
+        ax.grid(True, alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(plot)
+        plt.close(fig)
+    lines = [
+        f"Command: `python benchmarks/accuracy_vs_time.py` (bench_drift): default TAM, plane at tile factor 12 seen "
+        f"at a grazing angle (480x360), lit so tone {tone} alone is shown (hf = {hf:g}); target L* {target:g}.",
+        "",
+        "![tone against distance on a receding plane](images/preview_drift.png)",
+        "",
+        "| band (1 = nearest) | " + " | ".join(str(b + 1) for b in range(bands)) + " |",
+        "|---|" + "---:|" * bands,
+    ]
+    for mips, label in (("authored", "TAM's own levels: L* − target"), ("auto", "GPU-made levels: L* − target")):
+        lines.append(f"| {label} | " + " | ".join(f"{v - target:+.2f}" for v in curves[mips]) + " |")
+    return "\n".join(lines) + "\n"

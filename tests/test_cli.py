@@ -22,6 +22,7 @@ def test_generate_writes_the_whole_set(run_cli, tmp_path):
     r = run_cli("generate", "--out", out, "--size", "32")
     assert r.code == 0, r.err
     assert "wrote" in r.out and "max |error|" in r.out
+    assert "\x1b[" not in r.out + r.err  # not a terminal: no progress bar, no escape codes
     names = set(files_of(out))
     expected = {f"hatch_{k}.png" for k in range(6)} | {f"mips/hatch_{k}_{j}.png" for k in range(6) for j in range(6)}
     assert expected | {"tam.json", "strokes.csv", "report.html", "report.json", "contact_sheet.png"} == names

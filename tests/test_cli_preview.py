@@ -98,11 +98,12 @@ def test_window_needs_a_display(run_cli, tam_dir, monkeypatch):
     assert r.code == 2 and "use --screenshot" in r.err
 
 
-def test_generate_and_measure_never_import_vtk(tmp_path):
+def test_generate_measure_and_export_never_import_vtk(tmp_path):
     code = (
         "import sys\n"
         "from tamkit_cli.main import main\n"
-        "for argv in (['generate', '--out', sys.argv[1], '--size', '16', '-q'], ['measure', sys.argv[1], '-q']):\n"
+        "for argv in (['generate', '--out', sys.argv[1], '--size', '16', '-q'], ['measure', sys.argv[1], '-q'],\n"
+        "             ['export', sys.argv[1], '--out', sys.argv[1] + 'x', '--format', 'dds,ktx2,unity', '-q']):\n"
         "    sys.argv = ['tamkit', *argv]\n"
         "    try:\n"
         "        main()\n"
@@ -118,3 +119,19 @@ def test_generate_and_measure_never_import_vtk(tmp_path):
     )
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == "[]"
+
+
+def test_help_starts_without_numpy_or_opencv():
+    code = (
+        "import sys\n"
+        "from tamkit_cli.main import main\n"
+        "sys.argv = ['tamkit', '--help']\n"
+        "try:\n"
+        "    main()\n"
+        "except SystemExit:\n"
+        "    pass\n"
+        "print(sorted(m for m in sys.modules if m.split('.')[0] in ('numpy', 'cv2', 'vtk', 'pyvista', 'rich')),"
+        " file=sys.stderr)\n"
+    )
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 0 and r.stderr.strip() == "[]", r.stderr
