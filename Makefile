@@ -14,7 +14,7 @@ $(STAMP): pyproject.toml
 
 ## sysdeps: Mesa's EGL/GL for offscreen rendering, installed with apt-get when missing and root
 sysdeps:
-	@if ldconfig -p 2>/dev/null | grep -q 'libEGL.so.1'; then :; \
+	@if ldconfig -p 2>/dev/null | grep -q 'libEGL.so.1' && ls /usr/share/glvnd/egl_vendor.d/*mesa* >/dev/null 2>&1; then :; \
 	elif [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
 	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
 	    libegl1 libgl1 libgles2 libegl-mesa0 libgl1-mesa-dri >/dev/null; \
