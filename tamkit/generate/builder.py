@@ -21,8 +21,9 @@ import numpy as np
 
 from tamkit.colour import lightness_to_luminance, linear_to_code, luminance_to_lightness
 from tamkit.errors import ToneUnreachableError, WorkLimitError
+from tamkit.generate import kernels
 from tamkit.generate.config import TamConfig
-from tamkit.generate.strokes import apply_stroke, centre_line, rasterize, sample_strokes
+from tamkit.generate.strokes import rasterize, sample_strokes
 from tamkit.io.manifest import level_file
 from tamkit.names import STROKE_COLUMN, STROKE_COLUMNS
 from tamkit.tam import Level, Tam, Tone
@@ -92,62 +93,78 @@ def _too_much_work(config: TamConfig, strokes: float) -> WorkLimitError:
     )
 
 
-class _Level:
-    """One level of the tone column being built: its image and its box pyramid of cell sums."""
+class _Levels:
+    """One tone's view of the column being built: per level, its mean and box pyramid of cell sums.
 
-    def __init__(self, image: np.ndarray, size: int, scales: int):
-        self.size = size
-        self.image = image  # flat float32, linear reflectance, drawn into in place
-        self.total = float(image.sum(dtype=np.float64))
-        # (pixels per cell, cells per side, cell sums) for each pyramid level used
-        self.pyramid = []
-        for cells in sorted({min(size, c) for c in _PYRAMID[:scales]}, reverse=True):
-            px = size // cells
-            sums = image.reshape(cells, px, cells, px).sum(axis=(1, 3), dtype=np.float64).ravel()
-            self.pyramid.append((px, cells, sums))
-
-    @property
-    def mean(self) -> float:
-        return self.total / (self.size * self.size)
-
-    def gain(self, index: np.ndarray, factor: np.ndarray) -> float:
-        """Mean luminance a rasterized stroke would remove from this level."""
-        return float((self.image[index] * (1.0 - factor.astype(np.float64))).sum()) / (self.size * self.size)
-
-    def add(self, index: np.ndarray, factor: np.ndarray) -> None:
-        """Draw a rasterized stroke into the image and its pyramid."""
-        before = self.image[index]
-        apply_stroke(self.image, index, factor)
-        removed = before.astype(np.float64) - self.image[index]
-        self.total -= float(removed.sum())
-        if self.pyramid:
-            row, col = np.divmod(index, self.size)
-            for px, cells, sums in self.pyramid:
-                cell = (row // px) * cells + col // px
-                sums -= np.bincount(cell, weights=removed, minlength=cells * cells)
-
-
-def _score(levels: list[_Level], candidates: np.ndarray) -> np.ndarray:
-    """Goodness of candidates: how much tone they would add, per unit length.
-
-    Sampled along each centre line at every level the stroke would be drawn into: the reflectance
-    under it (drawing over ink adds nothing) plus, with weight ``_SCALE_WEIGHT``, the local mean
-    reflectance at each pyramid scale (a stroke beside existing ones adds less where the tone is
-    measured coarsely). Averaging over a fixed number of points makes it per unit length.
+    The images live end to end in the builder's flat ``float32`` buffer and are drawn into in
+    place (the next tone starts from this one); the pyramid sums of every level live in one flat
+    ``float64`` buffer; the compiled kernels read both through the tables made here.
     """
-    x, y = centre_line(candidates, _SAMPLES)
-    acc = np.zeros(x.shape)
-    for lv in levels:
-        xi = np.floor(x * lv.size).astype(np.int64) % lv.size
-        yi = np.floor(y * lv.size).astype(np.int64) % lv.size
-        acc += lv.image[yi * lv.size + xi]
-        for px, cells, sums in lv.pyramid:
-            acc += (_SCALE_WEIGHT / (px * px)) * sums[(yi // px) * cells + xi // px]
-    return acc.sum(axis=1)
+
+    def __init__(self, buffer: np.ndarray, offsets: list[int], sizes: list[int], scales: int):
+        self.buffer = buffer
+        self.sizes = sizes
+        self.offsets = offsets
+        self.totals = []
+        chosen = [sorted({min(size, c) for c in _PYRAMID[:scales]}, reverse=True) for size in sizes]
+        # (pixels per cell, cells per side, offset into `sums`) per level and scale
+        self.pyramids = np.zeros((len(sizes), max(1, scales), 3), dtype=np.int64)
+        self.levels = np.zeros((len(sizes), 3), dtype=np.int64)  # (offset, size, scales)
+        parts, at = [], 0
+        for m, (size, offset) in enumerate(zip(sizes, offsets, strict=True)):
+            image = buffer[offset : offset + size * size]
+            self.totals.append(float(image.sum(dtype=np.float64)))
+            self.levels[m] = offset, size, len(chosen[m])
+            for p, cells in enumerate(chosen[m]):
+                px = size // cells
+                parts.append(image.reshape(cells, px, cells, px).sum(axis=(1, 3), dtype=np.float64).ravel())
+                self.pyramids[m, p] = px, cells, at
+                at += cells * cells
+        self.sums = np.concatenate(parts) if parts else np.zeros(1)
+        self.scratch = np.zeros(max((c * c for c in _PYRAMID[:scales]), default=1))
+
+    def mean(self, m: int) -> float:
+        return self.totals[m] / (self.sizes[m] * self.sizes[m])
+
+    def gain(self, m: int, index: np.ndarray, factor: np.ndarray) -> float:
+        """Mean luminance a rasterized stroke would remove from level ``m``."""
+        size = self.sizes[m]
+        return kernels.gain(self.buffer, self.offsets[m], size * size, index, factor)
+
+    def add(self, m: int, index: np.ndarray, factor: np.ndarray) -> None:
+        """Draw a rasterized stroke into level ``m`` and its pyramid."""
+        pyramid = self.pyramids[m, : self.levels[m, 2]]
+        removed = kernels.draw(
+            self.buffer, self.offsets[m], self.sizes[m], index, factor, self.sums, pyramid, self.scratch
+        )
+        self.totals[m] -= removed
+
+    def score(self, candidates: np.ndarray, m: int) -> np.ndarray:
+        """Goodness of candidates drawn at level ``m``: how much tone they would add, per unit length.
+
+        Sampled along each centre line at every level the stroke would be drawn into (``m`` and
+        finer): the reflectance under it (drawing over ink adds nothing) plus, with weight
+        ``_SCALE_WEIGHT``, the local mean reflectance at each pyramid scale (a stroke beside
+        existing ones adds less where the tone is measured coarsely). Averaging over a fixed
+        number of points makes it per unit length.
+        """
+        return kernels.score(
+            candidates,
+            _axis,
+            self.buffer,
+            self.levels[: m + 1],
+            self.sums,
+            self.pyramids[: m + 1],
+            _SCALE_WEIGHT,
+        )
 
 
-def _land(stroke: np.ndarray, level: _Level, gap: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Shorten a stroke so that the luminance it removes at ``level`` equals ``gap``.
+#: The points along a candidate's axis it is scored at (axis parameter in [-1, 1]).
+_axis = np.linspace(-1.0, 1.0, _SAMPLES)
+
+
+def _land(stroke: np.ndarray, levels: _Levels, m: int, gap: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Shorten a stroke so that the luminance it removes at level ``m`` equals ``gap``.
 
     Returns the shortened stroke and its rasterization. Secant steps on the length; the removed
     luminance grows monotonically with length, so this converges in a few steps.
@@ -157,8 +174,8 @@ def _land(stroke: np.ndarray, level: _Level, gap: float) -> tuple[np.ndarray, np
     def removed(length: float) -> tuple[float, np.ndarray, np.ndarray, np.ndarray]:
         s = stroke.copy()
         s[_COL["length"]] = length
-        idx, fac = rasterize(s, level.size)
-        return level.gain(idx, fac), s, idx, fac
+        idx, fac = rasterize(s, levels.sizes[m])
+        return levels.gain(m, idx, fac), s, idx, fac
 
     lo, d_lo = 0.0, 0.0
     hi, (d_hi, s, idx, fac) = full, removed(full)
@@ -196,8 +213,12 @@ class _Builder:
         self.rng = np.random.default_rng(config.seed)
         self.stroke_levels = stroke_level_count(config)
         self.sizes = [config.level_size(j) for j in range(config.levels)]
-        # linear reflectance of the levels that take strokes; each tone draws on from the last one
-        self.column = [np.ones(s * s, dtype=np.float32) for s in self.sizes[: self.stroke_levels]]
+        # linear reflectance of the levels that take strokes, end to end in one buffer; each tone
+        # draws on from the last one
+        stroked = self.sizes[: self.stroke_levels]
+        self.offsets = [sum(s * s for s in stroked[:j]) for j in range(len(stroked))]
+        self.buffer = np.ones(sum(s * s for s in stroked), dtype=np.float32)
+        self.column = [self.buffer[o : o + s * s] for o, s in zip(self.offsets, stroked, strict=True)]
         self.strokes: list[np.ndarray] = []
         self.tones: list[Tone] = []
         self.done = 0
@@ -208,7 +229,7 @@ class _Builder:
         cfg = self.config
         target = float(lightness_to_luminance(cfg.ladder[tone]))
         tol = float(lightness_to_luminance(cfg.ladder[tone] + _DONE_L)) - target
-        levels = [_Level(img, s, cfg.goodness_scales) for img, s in zip(self.column, self.sizes, strict=False)]
+        levels = _Levels(self.buffer, self.offsets, self.sizes[: self.stroke_levels], cfg.goodness_scales)
         for m in reversed(range(self.stroke_levels)):
             self.fill_level(tone, m, levels, target, tol)
             self.done += 1
@@ -216,46 +237,45 @@ class _Builder:
                 self.progress(tone, m, self.done)
         self.tones.append(Tone(self._tone_levels(tone), target_L=cfg.ladder[tone]))
 
-    def fill_level(self, tone: int, m: int, levels: list[_Level], target: float, tol: float) -> None:
+    def fill_level(self, tone: int, m: int, levels: _Levels, target: float, tol: float) -> None:
         """Add strokes at level ``m`` (drawn into it and every finer level) until it reaches ``target``."""
         cfg = self.config
-        lv = levels[m]
-        scored = levels[: m + 1]
+        size = levels.sizes[m]
         count = candidate_count(cfg, tone)
         # more strokes than would cover the level _MAX_LAYERS times over: the ink can't get there
-        max_strokes = int(np.ceil(_MAX_LAYERS * lv.size / (cfg.style.width * cfg.style.length_min)))
+        max_strokes = int(np.ceil(_MAX_LAYERS * size / (cfg.style.width * cfg.style.length_min)))
         accepted = 0
-        while lv.mean - target > tol:
-            self.work += 1 + count * len(scored) / 256
+        while levels.mean(m) - target > tol:
+            self.work += 1 + count * (m + 1) / 256
             if self.work > MAX_WORK:
                 raise _too_much_work(cfg, len(self.strokes))
             cand = sample_strokes(self.rng, cfg.style, list(cfg.directions[tone]), count)
-            best = cand[int(np.argmax(_score(scored, cand)))]
-            idx, fac = rasterize(best, lv.size)
-            gap = lv.mean - target
-            last = lv.gain(idx, fac) > gap
+            best = cand[int(np.argmax(levels.score(cand, m)))]
+            idx, fac = rasterize(best, size)
+            gap = levels.mean(m) - target
+            last = levels.gain(m, idx, fac) > gap
             if last:
-                best, idx, fac = _land(best, lv, gap)
+                best, idx, fac = _land(best, levels, m, gap)
             accepted += 1
             if accepted > max_strokes:
                 raise ToneUnreachableError(
-                    f"tone {tone} (L* {cfg.ladder[tone]:g}) not reached at level {m} ({lv.size}px) after "
-                    f"{max_strokes} strokes (L* {float(luminance_to_lightness(lv.mean)):.2f}): the ink is too "
+                    f"tone {tone} (L* {cfg.ladder[tone]:g}) not reached at level {m} ({size}px) after "
+                    f"{max_strokes} strokes (L* {float(luminance_to_lightness(levels.mean(m))):.2f}): the ink is too "
                     "light for this target; raise stroke.darkness or lighten the ladder"
                 )
             self.accept(best, tone, m, levels, idx, fac)
             if last:
                 break
 
-    def accept(self, stroke: np.ndarray, tone: int, m: int, levels: list[_Level], idx, fac) -> None:
+    def accept(self, stroke: np.ndarray, tone: int, m: int, levels: _Levels, idx, fac) -> None:
         """Record a stroke and draw it into level ``m`` (already rasterized there) and every finer level."""
         stroke = stroke.copy()
         stroke[_COL["tone"]], stroke[_COL["level"]] = tone, m
         self.strokes.append(stroke)
-        levels[m].add(idx, fac)
+        levels.add(m, idx, fac)
         for j in reversed(range(m)):
             idx, fac = rasterize(stroke, self.sizes[j])
-            levels[j].add(idx, fac)
+            levels.add(j, idx, fac)
         if self.on_full_size is not None:
             self.on_full_size(tone, idx, fac)  # level 0's footprint: the last one drawn
 

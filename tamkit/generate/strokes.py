@@ -1,4 +1,4 @@
-"""Stroke model and anti-aliased toroidal rasterizer.
+"""Stroke model and anti-aliased toroidal rasterizer (its inner loop compiled: `tamkit.generate.kernels`).
 
 A stroke is a gently bent, optionally wavy, tapered band of ink, one row of a stroke table
 (columns: `tamkit.names.STROKE_COLUMNS`). Its geometry (centre, angle, length, bend, waviness) is
@@ -15,39 +15,14 @@ edge), and everything wraps around the texture's edges, so every texture tiles w
 from __future__ import annotations
 
 import functools
-import math
-from typing import NamedTuple
 
 import numpy as np
 
+from tamkit.generate import kernels
 from tamkit.generate.styles import StrokeStyle
 from tamkit.names import STROKE_COLUMN, STROKE_COLUMNS
 
 _COL = STROKE_COLUMN
-
-
-class Stroke(NamedTuple):
-    """One row of a stroke table, by name (see `tamkit.names.STROKE_COLUMNS` for the units)."""
-
-    tone: float
-    level: float
-    cx: float
-    cy: float
-    angle: float
-    length: float
-    width: float
-    darkness: float
-    bend: float
-    wave_amp: float
-    wave_cycles: float
-    wave_phase: float
-    taper_start: float
-    taper_end: float
-    tip: float
-    pressure: float
-
-
-assert Stroke._fields == STROKE_COLUMNS
 
 
 def sample_strokes(rng: np.random.Generator, style: StrokeStyle, directions_deg: list[float], count: int) -> np.ndarray:
@@ -137,105 +112,6 @@ def centre_line(strokes: np.ndarray, points: int) -> tuple[np.ndarray, np.ndarra
 # ---------------------------------------------------------------------------- rasterizer
 
 
-class _Frame(NamedTuple):
-    """A stroke's axis in pixels, with x and y swapped when it runs closer to vertical."""
-
-    ux: float  # unit vector along the axis
-    uy: float
-    nx: float  # unit normal
-    ny: float
-    px: float  # centre
-    py: float
-    length_px: float
-    half: float
-    swap: bool  # walk rows (y) instead of columns (x)
-
-
-class _Columns(NamedTuple):
-    """Per column of the walk: quantities that vary slowly along the stroke."""
-
-    xs: np.ndarray  # column coordinate
-    dx: np.ndarray  # column centre relative to the stroke's centre
-    off: np.ndarray  # sideways offset of the centre line
-    yc: np.ndarray  # where the centre line crosses the column
-    half_w: np.ndarray  # tapered half-width
-    ink: np.ndarray  # ink along the column: anti-aliased end caps x darkness x pressure
-
-
-def _frame(s: Stroke, n: int) -> _Frame:
-    ux, uy = math.cos(s.angle), math.sin(s.angle)
-    nx, ny = -uy, ux
-    px, py = s.cx * n, s.cy * n
-    length_px = s.length * n
-    swap = abs(uy) > abs(ux)  # walk the major axis: columns (x) or, swapped, rows (y)
-    if swap:  # swapping both points and vectors leaves every dot product unchanged
-        px, py, ux, uy, nx, ny = py, px, uy, ux, ny, nx
-    return _Frame(ux, uy, nx, ny, px, py, length_px, 0.5 * length_px, swap)
-
-
-def _columns(s: Stroke, f: _Frame) -> _Columns:
-    """Where the centre line crosses each column, its offset, the half-width and the ink there."""
-    reach = (abs(s.bend) + abs(s.wave_amp)) * f.length_px + 0.5 * s.width + 1.0
-    extent = f.half * abs(f.ux) + reach * abs(f.nx)
-    xs = np.arange(math.floor(f.px - extent), math.ceil(f.px + extent) + 1)
-    dx = xs + (0.5 - f.px)
-    a = dx * (1.0 / f.ux)
-    t = np.minimum(np.maximum(a * (1.0 / f.half), -1.0), 1.0)
-    off = (s.bend * f.length_px) * (1.0 - t * t)
-    if s.wave_amp:
-        off += (s.wave_amp * f.length_px) * np.sin((math.pi * s.wave_cycles) * (t + 1.0) + s.wave_phase)
-    yc = (a * f.uy + f.py) + off * f.ny
-    q = np.minimum((1.0 + t) * (0.5 / max(s.taper_start, 1e-6)), (1.0 - t) * (0.5 / max(s.taper_end, 1e-6)))
-    np.minimum(q, 1.0, out=q)
-    q *= 2.0 - q  # ease: 0 at the very end, 1 once past the taper
-    half_w = (0.5 * s.width * s.tip) + (0.5 * s.width * (1.0 - s.tip)) * q
-    ink = np.minimum(a + 0.5, f.half) - np.maximum(a - 0.5, -f.half)
-    np.maximum(np.minimum(ink, 1.0, out=ink), 0.0, out=ink)
-    ink *= s.darkness * (1.0 - s.pressure) + (s.darkness * s.pressure) * q  # caps x pressure
-    return _Columns(xs, dx, off, yc, half_w, ink)
-
-
-def _coverage(s: Stroke, f: _Frame, c: _Columns) -> tuple[np.ndarray, np.ndarray, int]:
-    """Ink per pixel of the band around the centre line: ``(rows, columns)``, its base rows, its half-height.
-
-    The signed distance across the (locally straight) band, overlapped with the pixel's
-    footprint: a box as wide as the unit square's projection on the normal (|nx| + |ny|), exact
-    for axis-aligned strokes and free of the aliasing a unit box has on thin diagonal ones.
-    """
-    slope = math.atan(4 * abs(s.bend) + 2 * math.pi * s.wave_cycles * abs(s.wave_amp))
-    cos_eff = max(math.cos(math.acos(min(abs(f.ux), 1.0)) + slope), 0.2)
-    rows = math.ceil((0.5 * s.width + 0.75) / cos_eff)
-    base = np.floor(c.yc)
-    ys = base + np.arange(-rows, rows + 1.0)[:, None]
-    foot = 0.5 * (abs(f.nx) + abs(f.ny))
-    d = ys * f.ny
-    d += (c.dx * f.nx - c.off) + (0.5 - f.py) * f.ny
-    cov = np.minimum(d + foot, c.half_w)
-    cov -= np.maximum(d - foot, -c.half_w)
-    cov *= 1.0 / (2 * foot)
-    np.minimum(cov, 1.0, out=cov)
-    cov *= c.ink  # negative only where `cov` is, and those are dropped later
-    return cov, base, rows
-
-
-def _footprint(
-    cov: np.ndarray, base: np.ndarray, rows: int, xs: np.ndarray, swap: bool, n: int
-) -> tuple[np.ndarray, np.ndarray]:
-    """Flat pixel indices and reflectance factors of the covered pixels, wrapped onto the torus."""
-    flat = np.flatnonzero(cov > 0)
-    c = flat % len(xs)
-    factor = (1.0 - cov.ravel()[flat]).astype(np.float32)
-    row = (base[c] + (flat // len(xs) - rows)).astype(np.int64) % n
-    col = (xs % n)[c]
-    index = col * n + row if swap else row * n + col
-    if cov.shape[1] > n or cov.shape[0] > n:  # longer than the image: it wraps onto itself
-        order = np.argsort(index, kind="stable")
-        index, factor = index[order], factor[order]
-        first = np.flatnonzero(np.r_[True, index[1:] != index[:-1]])
-        index, factor = index[first], np.multiply.reduceat(factor, first)
-    return index, factor
-
-
 def rasterize(stroke: np.ndarray, size: int) -> tuple[np.ndarray, np.ndarray]:
     """Rasterize one stroke into a ``size`` × ``size`` toroidal image.
 
@@ -254,11 +130,13 @@ def rasterize(stroke: np.ndarray, size: int) -> tuple[np.ndarray, np.ndarray]:
     factor : numpy.ndarray
         ``float32`` reflectance factor ``1 - darkness * coverage`` for each index, in [0, 1).
     """
-    s = Stroke._make(stroke.tolist())
-    f = _frame(s, size)
-    columns = _columns(s, f)
-    cov, base, rows = _coverage(s, f, columns)
-    return _footprint(cov, base, rows, columns.xs, f.swap, size)
+    index, factor, overlaps = kernels.rasterize(np.ascontiguousarray(stroke, dtype=np.float64), size)
+    if overlaps and len(index):  # the band is larger than the image: it may cover a pixel twice
+        order = np.argsort(index, kind="stable")
+        index, factor = index[order], factor[order]
+        first = np.flatnonzero(np.r_[True, index[1:] != index[:-1]])
+        index, factor = index[first], np.multiply.reduceat(factor, first)
+    return index, factor
 
 
 def apply_stroke(image: np.ndarray, index: np.ndarray, factor: np.ndarray) -> None:

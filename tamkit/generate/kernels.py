@@ -1,0 +1,279 @@
+"""The builder's inner loops, compiled with numba: rasterizing a stroke, scoring candidates, and
+measuring and drawing a footprint into a level and its goodness pyramid.
+
+Each kernel does exactly the floating-point operations, in exactly the order, of the numpy code it
+replaced (kept as the reference in ``tests/generate/test_kernels.py``), so a build gives the same
+bytes as before for every seed: element-wise arithmetic is written out term by term as numpy
+evaluated it, and sums use `pairwise_sum`, numpy's own summation order. Compiled code is cached
+next to this file (numba's ``cache=True``), so only the first build on a machine pays for compiling.
+
+Buffers: a build keeps the images of the levels that take strokes end to end in one flat
+``float32`` buffer, and each tone's box-pyramid cell sums in one flat ``float64`` buffer; a level
+is an offset and a size into them, its pyramid a row of ``(pixels per cell, cells per side,
+offset)`` triples (`pyramid_table`).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from tamkit.names import STROKE_COLUMN
+
+_jit = numba.njit(cache=True, nogil=True, error_model="numpy")
+
+_CX = STROKE_COLUMN["cx"]
+_CY = STROKE_COLUMN["cy"]
+_ANGLE = STROKE_COLUMN["angle"]
+_LENGTH = STROKE_COLUMN["length"]
+_WIDTH = STROKE_COLUMN["width"]
+_DARK = STROKE_COLUMN["darkness"]
+_BEND = STROKE_COLUMN["bend"]
+_AMP = STROKE_COLUMN["wave_amp"]
+_CYCLES = STROKE_COLUMN["wave_cycles"]
+_PHASE = STROKE_COLUMN["wave_phase"]
+_TAPER0 = STROKE_COLUMN["taper_start"]
+_TAPER1 = STROKE_COLUMN["taper_end"]
+_TIP = STROKE_COLUMN["tip"]
+_PRESSURE = STROKE_COLUMN["pressure"]
+
+#: numpy's block size for pairwise summation (``PW_BLOCKSIZE`` in its ``loops_utils.h``).
+_PW_BLOCK = 128
+
+
+@_jit
+def _block_sum(a, start, n):
+    """numpy's sum of a run of at most `_PW_BLOCK` float64 values."""
+    if n < 8:
+        res = 0.0
+        for i in range(n):
+            res += a[start + i]
+        return res
+    r0, r1, r2, r3 = a[start], a[start + 1], a[start + 2], a[start + 3]
+    r4, r5, r6, r7 = a[start + 4], a[start + 5], a[start + 6], a[start + 7]
+    i = 8
+    end = n - n % 8
+    while i < end:
+        j = start + i
+        r0 += a[j]
+        r1 += a[j + 1]
+        r2 += a[j + 2]
+        r3 += a[j + 3]
+        r4 += a[j + 4]
+        r5 += a[j + 5]
+        r6 += a[j + 6]
+        r7 += a[j + 7]
+        i += 8
+    res = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
+    while i < n:
+        res += a[start + i]
+        i += 1
+    return res
+
+
+@_jit
+def pairwise_sum(a, start, n):
+    """``a[start:start + n].sum()`` exactly as numpy adds a contiguous float64 run: eight
+    interleaved partial sums per block of at most 128, runs longer than that halved (at a
+    multiple of 8) and their sums added.
+
+    Written with an explicit stack rather than recursion (numba's cache cannot reload a
+    recursive function). One addition is commutative, so ``left + right`` may be formed in
+    either order.
+    """
+    if n <= _PW_BLOCK:
+        return _block_sum(a, start, n)
+    # pending runs (start, n, halves summed: 0 = not split yet, 1 = split) and finished sums
+    run_start = np.empty(128, dtype=np.int64)
+    run_n = np.empty(128, dtype=np.int64)
+    run_split = np.empty(128, dtype=np.int64)
+    values = np.empty(128)
+    top, vtop = 0, 0
+    run_start[0], run_n[0], run_split[0] = start, n, 0
+    top = 1
+    while top > 0:
+        top -= 1
+        s0, n0, split = run_start[top], run_n[top], run_split[top]
+        if n0 <= _PW_BLOCK:
+            values[vtop] = _block_sum(a, s0, n0)
+            vtop += 1
+        elif split:
+            vtop -= 1
+            values[vtop - 1] = values[vtop - 1] + values[vtop]
+        else:
+            n2 = n0 // 2
+            n2 -= n2 % 8
+            run_start[top], run_n[top], run_split[top] = s0, n0, 1
+            run_start[top + 1], run_n[top + 1], run_split[top + 1] = s0 + n2, n0 - n2, 0
+            run_start[top + 2], run_n[top + 2], run_split[top + 2] = s0, n2, 0
+            top += 3
+    return values[0]
+
+
+@_jit
+def rasterize(s, n):
+    """One stroke (a stroke-table row) into an ``n`` × ``n`` torus: ``(index, factor, overlaps)``.
+
+    ``overlaps`` is true when the stroke's band is larger than the image, so that it may cover a
+    pixel twice; the caller then merges repeated indices (`tamkit.generate.strokes.rasterize`).
+    """
+    ux, uy = math.cos(s[_ANGLE]), math.sin(s[_ANGLE])
+    nx, ny = -uy, ux
+    px, py = s[_CX] * n, s[_CY] * n
+    length_px = s[_LENGTH] * n
+    swap = abs(uy) > abs(ux)
+    if swap:
+        px, py, ux, uy, nx, ny = py, px, uy, ux, ny, nx
+    half = 0.5 * length_px
+    width, bend, amp = s[_WIDTH], s[_BEND], s[_AMP]
+    cycles, phase = s[_CYCLES], s[_PHASE]
+
+    # along the stroke: one entry per column of the walk
+    reach = (abs(bend) + abs(amp)) * length_px + 0.5 * width + 1.0
+    extent = half * abs(ux) + reach * abs(nx)
+    x0 = math.floor(px - extent)
+    cols = math.ceil(px + extent) + 1 - x0
+    inv_ux, inv_half = 1.0 / ux, 1.0 / half
+    k0 = 0.5 / max(s[_TAPER0], 1e-6)
+    k1 = 0.5 / max(s[_TAPER1], 1e-6)
+    w_tip = 0.5 * width * s[_TIP]
+    w_body = 0.5 * width * (1.0 - s[_TIP])
+    ink_flat = s[_DARK] * (1.0 - s[_PRESSURE])
+    ink_q = s[_DARK] * s[_PRESSURE]
+    bend_px, amp_px, wave_k = bend * length_px, amp * length_px, math.pi * cycles
+    dxs = np.empty(cols)
+    offs = np.empty(cols)
+    bases = np.empty(cols)
+    half_ws = np.empty(cols)
+    inks = np.empty(cols)
+    col_of = np.empty(cols, dtype=np.int64)
+    for c in range(cols):
+        x = x0 + c
+        dx = x + (0.5 - px)
+        a = dx * inv_ux
+        t = min(max(a * inv_half, -1.0), 1.0)
+        off = bend_px * (1.0 - t * t)
+        if amp != 0.0:
+            off += amp_px * np.sin(wave_k * (t + 1.0) + phase)
+        yc = (a * uy + py) + off * ny
+        q = min((1.0 + t) * k0, (1.0 - t) * k1)
+        q = min(q, 1.0)
+        q *= 2.0 - q
+        ink = min(a + 0.5, half) - max(a - 0.5, -half)
+        ink = max(min(ink, 1.0), 0.0)
+        inks[c] = ink * (ink_flat + ink_q * q)
+        half_ws[c] = w_tip + w_body * q
+        dxs[c], offs[c], bases[c] = dx, off, np.floor(yc)
+        col_of[c] = x % n
+
+    # across it: rows of the band around the centre line
+    slope = math.atan(4 * abs(bend) + 2 * math.pi * cycles * abs(amp))
+    cos_eff = max(math.cos(math.acos(min(abs(ux), 1.0)) + slope), 0.2)
+    rows = math.ceil((0.5 * width + 0.75) / cos_eff)
+    foot = 0.5 * (abs(nx) + abs(ny))
+    inv_foot = 1.0 / (2 * foot)
+    row_shift = (0.5 - py) * ny
+    span = 2 * rows + 1
+    index = np.empty(span * cols, dtype=np.int64)
+    factor = np.empty(span * cols, dtype=np.float32)
+    k = 0
+    for r in range(span):
+        for c in range(cols):
+            d = (bases[c] + (r - rows)) * ny
+            d += (dxs[c] * nx - offs[c]) + row_shift
+            hw = half_ws[c]
+            cov = min(d + foot, hw) - max(d - foot, -hw)
+            cov *= inv_foot
+            cov = min(cov, 1.0)
+            cov *= inks[c]
+            if cov > 0:
+                row = np.int64(bases[c] + (r - rows)) % n
+                col = col_of[c]
+                index[k] = col * n + row if swap else row * n + col
+                factor[k] = np.float32(1.0 - cov)
+                k += 1
+    return index[:k], factor[:k], cols > n or span > n
+
+
+@_jit
+def gain(image, offset, area, index, factor):
+    """Mean luminance a footprint would remove from the level at ``offset`` (``area`` pixels)."""
+    m = len(index)
+    removed = np.empty(m)
+    for i in range(m):
+        removed[i] = np.float64(image[offset + index[i]]) * (1.0 - np.float64(factor[i]))
+    return pairwise_sum(removed, 0, m) / area
+
+
+@_jit
+def draw(image, offset, size, index, factor, sums, pyramid, scratch):
+    """Multiply a footprint into a level and take what it removed off the level's pyramid cell
+    sums (``pyramid``: that level's ``(pixels, cells, offset)`` rows, ``scratch``: zeros as long as
+    the largest pyramid level, left zeroed). Returns the total reflectance removed."""
+    m = len(index)
+    removed = np.empty(m)
+    for i in range(m):
+        j = offset + index[i]
+        before = image[j]
+        after = before * factor[i]
+        image[j] = after
+        removed[i] = np.float64(before) - np.float64(after)
+    touched = np.empty(m, dtype=np.int64)
+    for p in range(pyramid.shape[0]):
+        px, cells, base = pyramid[p, 0], pyramid[p, 1], pyramid[p, 2]
+        count = 0
+        for i in range(m):  # numpy.bincount: per cell, the removed values in footprint order
+            row = index[i] // size
+            col = index[i] - row * size
+            cell = (row // px) * cells + col // px
+            if scratch[cell] == 0.0:
+                touched[count] = cell
+                count += 1
+            scratch[cell] += removed[i]
+        for j in range(count):  # cells not touched would lose exactly 0.0
+            c = touched[j]
+            sums[base + c] -= scratch[c]
+            scratch[c] = 0.0
+    return pairwise_sum(removed, 0, m)
+
+
+@_jit
+def score(cands, t, image, levels, sums, pyramids, scale_weight):
+    """Goodness of candidates (see ``tamkit.generate.builder._score``).
+
+    ``levels``: ``(offset, size, pyramid rows)`` per level scored; ``pyramids``: their
+    ``(pixels, cells, offset)`` rows, ``(levels, scales, 3)``.
+    """
+    k_count, points = cands.shape[0], t.shape[0]
+    out = np.empty(k_count)
+    acc = np.empty(points)
+    for k in range(k_count):
+        ang = cands[k, _ANGLE]
+        half = 0.5 * cands[k, _LENGTH]
+        length = 2 * half
+        ux, uy = np.cos(ang), np.sin(ang)
+        cx, cy = cands[k, _CX], cands[k, _CY]
+        bend, amp = cands[k, _BEND], cands[k, _AMP]
+        wave_k, phase = np.pi * cands[k, _CYCLES], cands[k, _PHASE]
+        for i in range(points):
+            ti = t[i]
+            off = bend * (1 - ti * ti)
+            if amp != 0.0:
+                off = off + amp * np.sin(wave_k * (ti + 1) + phase)
+            off = length * off
+            x = cx + ti * half * ux - off * uy
+            y = cy + ti * half * uy + off * ux
+            a = 0.0
+            for lv in range(levels.shape[0]):
+                offset, size, scales = levels[lv, 0], levels[lv, 1], levels[lv, 2]
+                xi = np.int64(np.floor(x * size)) % size
+                yi = np.int64(np.floor(y * size)) % size
+                a += image[offset + yi * size + xi]
+                for p in range(scales):
+                    px, cells, base = pyramids[lv, p, 0], pyramids[lv, p, 1], pyramids[lv, p, 2]
+                    a += (scale_weight / (px * px)) * sums[base + (yi // px) * cells + xi // px]
+            acc[i] = a
+        out[k] = pairwise_sum(acc, 0, points)
+    return out

@@ -1,0 +1,87 @@
+"""The compiled kernels do bit for bit what the builder's numpy code did (tests/generate/numpy_reference.py),
+so a seed gives the same TAM bytes as before they were compiled."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from tamkit.generate import kernels
+from tamkit.generate.builder import _SCALE_WEIGHT, _Levels
+from tamkit.generate.strokes import rasterize, sample_strokes
+from tamkit.generate.styles import RANGES, StrokeStyle
+from tamkit.names import STROKE_COLUMN
+
+from . import numpy_reference as ref
+
+
+@pytest.mark.parametrize("n", [*range(0, 40), 127, 128, 129, 255, 256, 257, 1000, 1031, 4096, 70001])
+def test_pairwise_sum_adds_as_numpy_does(n):
+    rng = np.random.default_rng(n)
+    a = rng.random(n + 5) * 10.0 ** rng.uniform(-8, 8, n + 5)  # magnitudes that expose the order
+    assert kernels.pairwise_sum(a, 5, n) == a[5:].sum()
+
+
+def _style(draw) -> StrokeStyle:
+    values = {}
+    for name, (lo, hi) in RANGES.items():
+        values[name] = draw(st.floats(lo, hi, allow_nan=False))
+    values["length_max"] = max(values["length_max"], values["length_min"])
+    return StrokeStyle(**values)
+
+
+styles = st.composite(lambda draw: _style(draw))()
+
+
+@settings(max_examples=60, deadline=None)
+@given(style=styles, seed=st.integers(0, 2**32 - 1), size=st.sampled_from([4, 8, 16, 64, 256, 1024]))
+def test_rasterize_matches_the_numpy_rasterizer(style, seed, size):
+    rng = np.random.default_rng(seed)
+    for stroke in sample_strokes(rng, style, [0.0, 37.0, 90.0, 133.0], 6):
+        index, factor = rasterize(stroke, size)
+        want_index, want_factor = ref.rasterize(stroke, size)
+        assert index.dtype == want_index.dtype and factor.dtype == want_factor.dtype == np.float32
+        np.testing.assert_array_equal(index, want_index)
+        np.testing.assert_array_equal(factor, want_factor)
+
+
+@settings(max_examples=25, deadline=None)
+@given(style=styles, seed=st.integers(0, 2**32 - 1), scales=st.integers(0, 4), size=st.sampled_from([8, 32, 128]))
+def test_levels_measure_draw_and_score_as_before(style, seed, scales, size):
+    rng = np.random.default_rng(seed)
+    sizes = [size >> j for j in range(3) if size >> j >= 4]
+    offsets = [sum(s * s for s in sizes[:j]) for j in range(len(sizes))]
+    buffer = np.ones(sum(s * s for s in sizes), dtype=np.float32)
+    images = [np.ones(s * s, dtype=np.float32) for s in sizes]
+    levels = _Levels(buffer, offsets, sizes, scales)
+    old = [ref.Level(img, s, scales) for img, s in zip(images, sizes, strict=True)]
+    for _ in range(12):
+        cands = sample_strokes(rng, style, [0.0, 45.0, 90.0], 9)
+        m = int(rng.integers(len(sizes)))
+        got = levels.score(cands, m)
+        want = ref.score(old[: m + 1], cands)
+        np.testing.assert_array_equal(got, want)
+        best = cands[int(np.argmax(want))]
+        for j in reversed(range(m + 1)):
+            idx, fac = ref.rasterize(best, sizes[j])
+            assert levels.gain(j, idx, fac) == old[j].gain(idx, fac)
+            levels.add(j, idx, fac)
+            old[j].add(idx, fac)
+            assert levels.totals[j] == old[j].total
+    for j, img in enumerate(images):
+        np.testing.assert_array_equal(buffer[offsets[j] : offsets[j] + sizes[j] ** 2], img)
+        for p, (_px, cells, sums) in enumerate(old[j].pyramid):
+            base = levels.pyramids[j, p, 2]
+            np.testing.assert_array_equal(levels.sums[base : base + cells * cells], sums)
+    assert _SCALE_WEIGHT == ref._SCALE_WEIGHT
+
+
+def test_a_band_larger_than_the_image_covers_each_pixel_once():
+    stroke = np.zeros(len(STROKE_COLUMN))
+    for name, value in dict(cx=0.3, cy=0.6, angle=0.4, length=1.0, width=9.0, darkness=0.5, tip=1.0).items():
+        stroke[STROKE_COLUMN[name]] = value
+    index, factor = rasterize(stroke, 4)
+    assert len(np.unique(index)) == len(index) <= 16
+    want_index, want_factor = ref.rasterize(stroke, 4)
+    np.testing.assert_array_equal(index, want_index)
+    np.testing.assert_array_equal(factor, want_factor)
