@@ -10,10 +10,10 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from tamkit.errors import InputError
 from tamkit.export.exporter import EXPORT_FOLDER, export_files, write_export
-from tamkit.generate.builder import ProgressCallback, build_tam
 from tamkit.generate.config import TamConfig
 from tamkit.io import limits
 from tamkit.io.files import describe
@@ -24,6 +24,9 @@ from tamkit.measurement.baseline import RandomPlacement
 from tamkit.measurement.report import Report, measure
 from tamkit.measurement.report_page import report_files
 from tamkit.tam import Tam, load_tam
+
+if TYPE_CHECKING:
+    from tamkit.generate.builder import ProgressCallback
 
 
 @dataclass
@@ -90,6 +93,8 @@ def generate_folder(
     """
     out = Path(out)
     with output_folder(out, TAM_SET, force, inputs) as tmp:
+        from tamkit.generate.builder import build_tam  # numba's kernels: loaded only to build
+
         baseline = RandomPlacement(config.size, config.tones)
         tam = build_tam(config, progress, on_full_size=baseline.add)
         report = measure(tam, source="tamkit generate", random_baseline=baseline.images())

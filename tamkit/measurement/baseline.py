@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from tamkit.generate.strokes import rasterize
 from tamkit.names import STROKE_COLUMN
 
 
@@ -44,6 +43,8 @@ class RandomPlacement:
 
 def random_placement(strokes: np.ndarray, size: int, tones: int, seed: int = 0) -> list[np.ndarray]:
     """`RandomPlacement` images of a stroke table (rows in the order they were drawn)."""
+    from tamkit.generate.strokes import rasterize  # numba's kernels: loaded only when there are strokes
+
     rp = RandomPlacement(size, tones, seed)
     for stroke in strokes:
         rp.add(int(stroke[STROKE_COLUMN["tone"]]), *rasterize(stroke, size))

@@ -1,4 +1,5 @@
 import os
+import shutil
 import subprocess
 import sys
 
@@ -135,3 +136,33 @@ def test_help_starts_without_numpy_or_opencv():
     )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0 and r.stderr.strip() == "[]", r.stderr
+
+
+def test_measure_export_and_preview_of_a_folder_never_load_numba(tmp_path, tam_dir):
+    """numba (and the LLVM it brings, about 150 MB) is for drawing strokes only: building a TAM, or
+    `measure`'s random-placement baseline of a tamkit folder's stroke table."""
+    plain = tmp_path / "plain"
+    plain.mkdir()
+    for k in range(6):
+        shutil.copy(tam_dir / f"hatch_{k}.png", plain / f"t{k}.png")
+    code = (
+        "import sys\n"
+        "from tamkit_cli.main import main\n"
+        "for argv in (['measure', sys.argv[3], '-q'],\n"
+        "             ['export', sys.argv[1], '--out', sys.argv[2], '--format', 'dds', '-q'],\n"
+        "             ['preview', sys.argv[1], '--screenshot', sys.argv[2] + '.png', '--window-size', '64x64']):\n"
+        "    sys.argv = ['tamkit', *argv]\n"
+        "    try:\n"
+        "        main()\n"
+        "    except SystemExit as e:\n"
+        "        assert e.code in (0, None), e.code\n"
+        "print(sorted(m for m in sys.modules if m.split('.')[0] in ('numba', 'llvmlite')))\n"
+    )
+    r = subprocess.run(
+        [sys.executable, "-c", code, str(tam_dir), str(tmp_path / "x"), str(plain)],
+        capture_output=True,
+        text=True,
+        env={**os.environ, "PYTHONPATH": ""},
+    )
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip().splitlines()[-1] == "[]"
