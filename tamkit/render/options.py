@@ -83,6 +83,9 @@ class PreviewOptions:
         Sample the TAM's own levels (``authored``), or mipmaps the GPU makes from level 0 (``auto``).
     mip_view : bool
         Tint each level with its own colour, to show which level the screen samples.
+    tone_view : bool
+        Colour each pixel by the tones it shows instead of hatching it
+        (`tamkit.shading.tone_colours.TONE_COLOURS`, blended by the weights).
     pipeline : Pipeline or str
         ``gamma`` (the seed's: code values blended as they are) or ``linear`` (decoded from sRGB
         before filtering, blended in linear light, encoded once at the output).
@@ -111,6 +114,7 @@ class PreviewOptions:
     weights_at: WeightsAt = WeightsAt.FRAGMENT
     mips: MipSource = MipSource.AUTHORED
     mip_view: bool = False
+    tone_view: bool = False
     pipeline: Pipeline = Pipeline.GAMMA
 
     def __post_init__(self) -> None:
@@ -128,8 +132,9 @@ class PreviewOptions:
             "mips": _choice("mips", self.mips, MipSource),
             "pipeline": _choice("pipeline", self.pipeline, Pipeline),
         }
-        if not isinstance(self.mip_view, bool):
-            raise SettingError("mip_view", f"expected true or false, got {_checks.short(self.mip_view)}")
+        for flag in ("mip_view", "tone_view"):
+            if not isinstance(getattr(self, flag), bool):
+                raise SettingError(flag, f"expected true or false, got {_checks.short(getattr(self, flag))}")
         for key, value in checked.items():
             object.__setattr__(self, key, value)
 

@@ -29,6 +29,7 @@ from tamkit.render.camera import CameraView  # noqa: E402
 from tamkit.render.glsl import apply_shader  # noqa: E402
 from tamkit.render.options import PreviewOptions  # noqa: E402
 from tamkit.shading.mipatlas import PAD, atlas_shape, build_atlas  # noqa: E402
+from tamkit.shading.tone_colours import tone_colours_glsl  # noqa: E402
 from tamkit.tam import Tam  # noqa: E402
 
 TONES = 6
@@ -141,7 +142,11 @@ class HatchScene:
             for name, tex in zip(("hatchA", "hatchB"), self._tone_textures(o.mips, o.pipeline), strict=True):
                 prop.SetTexture(name, tex)
             self._mips = (o.mips, o.pipeline)
-        defines: dict[str, object] = {"HATCH_PAD": PAD, "HATCH_SEED_TABLE": str(o.weights == WeightTable.SEED).lower()}
+        defines: dict[str, object] = {
+            "HATCH_PAD": PAD,
+            "HATCH_SEED_TABLE": str(o.weights == WeightTable.SEED).lower(),
+            "HATCH_TONE_COLOURS": tone_colours_glsl(),
+        }
         if o.weights_at == WeightsAt.VERTEX:
             defines["HATCH_VERTEX_WEIGHTS"] = True
         if self.mesh.active_texture_coordinates is not None:
@@ -166,6 +171,7 @@ class HatchScene:
         h, w = atlas_shape(self.size, self.size.bit_length())
         fs.SetUniform2f("hatchAtlasSize", (float(w), float(h)))
         fs.SetUniformi("hatchMipView", int(o.mip_view))
+        fs.SetUniformi("hatchToneView", int(o.tone_view))
         self._apply_outline(o)
         self.options = o
 

@@ -259,3 +259,18 @@ def test_window_keys_change_the_scene(tam, monkeypatch, tmp_path):
         assert {"o", "k", "n", "m", "l", "g", "i"} <= listed
     finally:
         pl.close()
+
+
+@pytest.mark.parametrize("hf", [0.5, 1.5, 2.25, 3.0, 4.6, 5.5, 6.5])
+def test_tone_view_blends_the_tone_colours_by_the_weight_table(tam, hf):
+    from tamkit.shading.tone_colours import TONE_COLOURS
+
+    p = Plane(tam, light_dir=light_for(hf), tone_view=True)
+    try:
+        rgb = render_image(p.plotter).reshape(-1, 3).astype(np.float64) / 255
+    finally:
+        p.plotter.close()
+    w = hatch_weights(hf / 7, "continuous")
+    palette = np.array(TONE_COLOURS)
+    want = (1 - w.sum()) * palette[0] + w @ palette[1:]
+    assert np.abs(rgb - want).max() <= 1.5 / 255  # flat light: every pixel the same blend

@@ -13,6 +13,7 @@
 //   HATCH_MESH_UV         the mesh's own texture coordinates; else triplanar in object space
 //   HATCH_AUTHORED_MIPS   sample the TAM's own levels from an atlas; else GPU-made mipmaps
 //   HATCH_PAD             atlas border width in texels (tamkit.shading.mipatlas.PAD)
+//   HATCH_TONE_COLOURS    vec3[7]: paper and the six tones' colours for the tone view
 //   HATCH_LINEAR          the linear pipeline: the textures are sRGB (decoded before filtering), the
 //                         tones, white and tint are blended in linear light, encoded once at the output
 
@@ -46,6 +47,7 @@ in vec3 hatchW345;
 #include <hatch_diffuse>
 #include <hatch_atlas>
 #include <hatch_mip_colours>
+#include <hatch_tone_colours>
 #include <srgb>
 
 //@@ fragment //VTK::TCoord::Impl
@@ -94,4 +96,5 @@ in vec3 hatchW345;
 #ifdef HATCH_LINEAR
   hatchRGB = hatchLinearToSrgb(clamp(hatchRGB, 0.0, 1.0));  // encoded once, at the output
 #endif
+  if (hatchToneView == 1) hatchRGB = hatchToneColour(hatchWa, hatchWb, hatchWhite);  // display colours
   fragOutput0 = vec4(clamp(hatchRGB, 0.0, 1.0), 1.0);
