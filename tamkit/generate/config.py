@@ -17,7 +17,7 @@ from typing import Any
 from tamkit import _checks
 from tamkit.errors import SettingError
 from tamkit.generate.ladders import LADDERS
-from tamkit.generate.styles import StrokeStyle, style_named
+from tamkit.generate.styles import STYLES, StrokeStyle, style_named
 from tamkit.io.settings_file import read_toml
 
 #: Allowed ranges.
@@ -156,6 +156,31 @@ class TamConfig:
             "ladder": list(self.ladder),
             "ladder_name": self.ladder_name,
             "style": self.style.to_dict(),  # type: ignore[union-attr]
+            "directions": [list(x) for x in self.directions],  # type: ignore[union-attr]
+            "candidates": list(self.candidates),  # type: ignore[arg-type]
+            "goodness_scales": self.goodness_scales,
+            "min_stroke_size": self.min_stroke_size,
+        }
+
+    def to_settings(self) -> dict[str, Any]:
+        """The config as the keys of a settings file, every value explicit (`from_dict` reads it back
+        to an equal config): the style's name, and all its parameters in ``stroke``.
+
+        Examples
+        --------
+        >>> cfg = TamConfig(size=64, style="ink", seed=4)
+        >>> TamConfig.from_dict(cfg.to_settings()) == cfg
+        True
+        """
+        stroke = self.style.to_dict()  # type: ignore[union-attr]
+        name = stroke.pop("name")
+        return {
+            "size": self.size,
+            "tones": self.tones,
+            "seed": self.seed,
+            "ladder": list(self.ladder),
+            "style": name if name in STYLES else "pencil",
+            "stroke": stroke,
             "directions": [list(x) for x in self.directions],  # type: ignore[union-attr]
             "candidates": list(self.candidates),  # type: ignore[arg-type]
             "goodness_scales": self.goodness_scales,

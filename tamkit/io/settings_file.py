@@ -1,8 +1,11 @@
-"""Reading a TOML settings file (its keys are checked by the settings types, not here)."""
+"""Reading and writing TOML settings files (their keys are checked by the settings types, not here)."""
 
 from __future__ import annotations
 
+import json
+import math
 import tomllib
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -32,3 +35,39 @@ def read_toml(path: Path) -> dict[str, Any]:
     if nesting_depth(values, limits.MAX_NESTING) > limits.MAX_NESTING:
         raise InputError(f"{name}: config file nested more than {limits.MAX_NESTING} levels deep")
     return values
+
+
+def _toml_value(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, int | float):
+        if isinstance(value, float) and not math.isfinite(value):
+            raise ValueError(f"TOML settings hold finite numbers only, got {value!r}")
+        return repr(value)
+    if isinstance(value, str):
+        return json.dumps(value, ensure_ascii=False)  # a JSON string is a TOML basic string
+    if isinstance(value, list | tuple):
+        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
+    raise TypeError(f"no TOML form for {type(value).__name__}")
+
+
+def to_toml(values: Mapping[str, Any], header: str = "") -> str:
+    """Settings as TOML text: plain keys first, then one ``[table]`` per mapping value (one level).
+
+    Examples
+    --------
+    >>> print(to_toml({"seed": 1, "ladder": [90.0, 60.5], "stroke": {"width": 2.5}}), end="")
+    seed = 1
+    ladder = [90.0, 60.5]
+    <BLANKLINE>
+    [stroke]
+    width = 2.5
+    >>> tomllib.loads(to_toml({"style": 'say "hi"'}))
+    {'style': 'say "hi"'}
+    """
+    lines = [f"# {line}".rstrip() for line in header.splitlines()]
+    tables = {k: v for k, v in values.items() if isinstance(v, Mapping)}
+    lines += [f"{k} = {_toml_value(v)}" for k, v in values.items() if k not in tables]
+    for name, table in tables.items():
+        lines += ["", f"[{name}]"] + [f"{k} = {_toml_value(v)}" for k, v in table.items()]
+    return "\n".join(lines) + "\n"

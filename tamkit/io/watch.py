@@ -10,6 +10,7 @@ dependency.
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from pathlib import Path
 
 Signature = tuple
@@ -44,19 +45,34 @@ def folder_signature(folder: str | os.PathLike) -> Signature | None:
         return None
 
 
+def file_signature(path: str | os.PathLike) -> Signature | None:
+    """What changes when a file is saved (its identity, size and time); ``None`` while it cannot be read.
+
+    Editors that save by writing a new file and renaming it over the old one change the inode;
+    those that write in place change the size or time.
+    """
+    try:
+        st = os.stat(path)
+    except OSError:
+        return None
+    return (st.st_ino, st.st_dev, st.st_size, st.st_mtime_ns)
+
+
 class ChangeWatcher:
-    """Says when a folder has changed and then held still for one poll (a writer has finished).
+    """Says when a folder (or, with ``signature=file_signature``, a file) has changed and then held
+    still for one poll (a writer has finished).
 
     Call `poll` at a steady interval; it returns ``True`` once per settled change.
     """
 
-    def __init__(self, folder: str | os.PathLike):
+    def __init__(self, folder: str | os.PathLike, signature: Callable[[Path], Signature | None] = folder_signature):
         self.folder = Path(folder)
-        self.shown = folder_signature(self.folder)
+        self.signature = signature
+        self.shown = signature(self.folder)
         self._last = self.shown
 
     def poll(self) -> bool:
-        now = folder_signature(self.folder)
+        now = self.signature(self.folder)
         settled = now is not None and now == self._last and now != self.shown
         self._last = now
         if settled:

@@ -1,0 +1,183 @@
+"""Building TAMs off the caller's thread: one worker process, the newest request wins.
+
+The studio asks for a new TAM on every slider step; the worker builds the newest request and
+drops older ones, and a build still running when a newer request arrives is abandoned at the end
+of the level it is filling (a few milliseconds at 256², tens at 512²). The caller polls for
+results (`BackgroundBuilder.poll`), so a window's event loop never waits on a build.
+
+A separate process rather than a thread: the builder holds Python's lock for its bookkeeping
+between compiled kernels, which would stall a window's event loop, and a process is cancelled and
+cleaned up for certain. It is a fresh interpreter (no copy of the parent's OpenGL context, and
+the caller's script is not imported again), and imports only numpy, numba and the builder.
+
+Saves (`BackgroundBuilder.save`) go to the same worker: a full-size set is written with
+`tamkit.jobs.generate_folder` (checked, atomic, nothing of the user's replaced) and the settings
+beside it, and are never dropped for a newer build.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import socket
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from multiprocessing.connection import Connection
+from pathlib import Path
+
+from tamkit.errors import TamkitError
+from tamkit.generate.config import TamConfig
+from tamkit.tam import Tam
+
+
+@dataclass(frozen=True)
+class BuildResult:
+    """A finished request: the TAM (builds), or the folder and settings file written (saves), or
+    the error line; the request's number and how long the work took."""
+
+    request: int
+    tam: Tam | None = None
+    saved: tuple[Path, Path] | None = None
+    error: str | None = None
+    seconds: float = 0.0
+
+
+class _SupersededError(Exception):
+    """A newer request arrived while building."""
+
+
+def _serve(conn: Connection) -> None:
+    """The worker: take requests, build the newest, send results back; stop on ``None``."""
+    from tamkit.generate.builder import build_tam
+
+    build: tuple | None = None
+    while True:
+        if build is None or conn.poll():
+            message = conn.recv()
+            if message is None:
+                return
+            if message[0] == "build":
+                build = message
+            else:
+                _save(conn, *message[1:])
+            continue
+
+        def check(_tone: int, _level: int, _done: int) -> None:
+            if conn.poll():
+                raise _SupersededError
+
+        _, request, config = build
+        start = time.perf_counter()
+        try:
+            tam = build_tam(config, progress=check)
+        except _SupersededError:
+            continue  # the newer message is read at the top, the build kept unless it is replaced
+        except TamkitError as e:
+            conn.send(BuildResult(request, error=str(e), seconds=time.perf_counter() - start))
+        else:
+            conn.send(BuildResult(request, tam=tam, seconds=time.perf_counter() - start))
+        build = None
+
+
+def _save(conn: Connection, request: int, config: TamConfig, folder: Path, settings: Path, text: str) -> None:
+    from tamkit.io.safety import check_output_file, write_file
+    from tamkit.jobs import generate_folder
+
+    start = time.perf_counter()
+    try:
+        check_output_file(settings, False)
+        generate_folder(config, folder)
+        write_file(settings, text.encode("utf-8"))
+    except TamkitError as e:
+        conn.send(BuildResult(request, error=str(e), seconds=time.perf_counter() - start))
+    else:
+        conn.send(BuildResult(request, saved=(folder, settings), seconds=time.perf_counter() - start))
+
+
+def _child(fd: int) -> None:
+    """The worker process's entry point (``python -c``), on its end of a socket pair."""
+    conn = Connection(fd)
+    with contextlib.suppress(EOFError, OSError, KeyboardInterrupt):  # the window went away
+        _serve(conn)
+
+
+class BackgroundBuilder:
+    """A worker process that builds TAMs for the caller, newest request first.
+
+    Examples
+    --------
+    >>> with BackgroundBuilder() as worker:
+    ...     n = worker.build(TamConfig(size=16, ladder=[90, 60]))
+    ...     result = worker.wait(n)
+    >>> result.tam.tones[1].levels[0].image.shape
+    (16, 16)
+    """
+
+    def __init__(self) -> None:
+        # a plain child interpreter on a socket pair: multiprocessing's spawn would import the
+        # caller's __main__ again, which breaks scripts without a __main__ guard
+        ours, theirs = socket.socketpair()
+        code = f"from tamkit.background import _child; _child({theirs.fileno()})"
+        self._process = subprocess.Popen(
+            [sys.executable, "-c", code], pass_fds=(theirs.fileno(),), stdin=subprocess.DEVNULL
+        )
+        theirs.close()
+        self._conn = Connection(ours.detach())
+        self._requests = 0
+        self.newest_build = 0
+
+    def build(self, config: TamConfig) -> int:
+        """Ask for a TAM; returns the request's number. An older build not yet finished is dropped."""
+        self._requests += 1
+        self.newest_build = self._requests
+        self._conn.send(("build", self._requests, config))
+        return self._requests
+
+    def save(self, config: TamConfig, folder: Path, settings: Path, text: str) -> int:
+        """Ask for a full set to be written to ``folder`` (refused if it exists) and ``text`` to ``settings``."""
+        self._requests += 1
+        self._conn.send(("save", self._requests, config, Path(folder), Path(settings), text))
+        return self._requests
+
+    def poll(self) -> list[BuildResult]:
+        """Results that have arrived, oldest first, without waiting; builds older than the newest
+        build request are left out (they were superseded while in flight)."""
+        out = []
+        while self._conn.poll():
+            try:
+                result = self._conn.recv()
+            except EOFError:
+                raise TamkitError("the background builder stopped unexpectedly") from None
+            if result.tam is not None and result.request != self.newest_build:
+                continue
+            out.append(result)
+        return out
+
+    def wait(self, request: int, timeout: float = 600.0) -> BuildResult:
+        """Block until the result of ``request`` arrives (for scripts and benchmarks)."""
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            if self._conn.poll(0.005):
+                for result in self.poll():
+                    if result.request == request:
+                        return result
+        raise TimeoutError(f"no result for request {request} within {timeout:g} s")
+
+    def close(self) -> None:
+        """Stop the worker (a build in progress is abandoned)."""
+        if self._process.poll() is None:
+            with contextlib.suppress(BrokenPipeError, OSError):
+                self._conn.send(None)
+            try:
+                self._process.wait(2.0)
+            except subprocess.TimeoutExpired:
+                self._process.kill()
+                self._process.wait(2.0)
+        self._conn.close()
+
+    def __enter__(self) -> BackgroundBuilder:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
