@@ -100,6 +100,17 @@ class XWindow:
         subprocess.run(["xdotool", "key", "--window", self.id, name], env=self.env, check=True, timeout=10)
         time.sleep(settle)
 
+    def drag(self, start: tuple[int, int], end: tuple[int, int], steps: int = 8, settle: float = 0.3) -> None:
+        """Press the left button at ``start`` (window pixels), move to ``end`` in steps, release."""
+        cmd = ["xdotool", "mousemove", "--window", self.id, str(start[0]), str(start[1]), "mousedown", "1"]
+        for i in range(1, steps + 1):
+            x = round(start[0] + (end[0] - start[0]) * i / steps)
+            y = round(start[1] + (end[1] - start[1]) * i / steps)
+            cmd += ["sleep", "0.05", "mousemove", "--window", self.id, str(x), str(y)]
+        cmd += ["sleep", "0.05", "mouseup", "1"]
+        subprocess.run(cmd, env=self.env, check=True, timeout=30)
+        time.sleep(settle)
+
     def capture(self, path: Path):
         """The window's pixels as the X server shows them (RGB array)."""
         import numpy as np

@@ -25,7 +25,7 @@ def test_readme_has_only_tamkit_examples_and_setup_lines():
 
 
 def opens_a_window(line: str) -> bool:
-    return line.startswith("tamkit preview") and "--screenshot" not in line
+    return line.startswith(("tamkit preview", "tamkit studio")) and "--screenshot" not in line
 
 
 def test_every_readme_example_runs_as_written(tmp_path, display, x_window):
@@ -36,7 +36,8 @@ def test_every_readme_example_runs_as_written(tmp_path, display, x_window):
     assert len(examples) >= 10
     for line in examples:
         if opens_a_window(line):
-            assert x_window(["bash", "-c", line], tmp_path).close() == 0, line
+            title = "tamkit studio" if line.startswith("tamkit studio") else "tamkit preview"
+            assert x_window(["bash", "-c", line], tmp_path, title).close() == 0, line
             continue
         r = subprocess.run(["bash", "-c", line], cwd=tmp_path, env=env, capture_output=True, text=True, timeout=300)
         assert r.returncode == 0, f"{line}\n{r.stderr}"

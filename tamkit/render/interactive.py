@@ -15,8 +15,6 @@ from tamkit.render.keys import KEYS
 from tamkit.render.scene import HatchScene, frame_camera
 from tamkit.render.screenshots import write_screenshot
 
-HELP = "\n".join(f"{k:>10}  {v}" for k, v in KEYS)
-
 
 def _rotate(v: tuple[float, float, float], yaw: float, pitch: float) -> tuple[float, float, float]:
     x, y, z = v
@@ -37,25 +35,39 @@ def run(scene: HatchScene, outline_width: float, source: Path | None = None) -> 
     scene.plotter.show(title="tamkit preview")
 
 
-def bind_keys(scene: HatchScene, outline_width: float, source: Path | None = None) -> None:
+def bind_keys(
+    scene: HatchScene, outline_width: float, source: Path | None = None, extra: tuple = (), shot_name: str = "preview"
+) -> Callable[[str | None], None]:
     """Add the `KEYS` handlers, the status line (and the key list, on ``h``) to the scene's plotter;
-    with ``source``, watch that folder and show it again when it changes."""
+    with ``source``, watch that folder and show it again when it changes.
+
+    ``scene`` may be anything with a `HatchScene`'s ``plotter``, ``mesh``, ``options``,
+    ``has_chain`` and ``set_options`` (the studio passes its pair of scenes); ``extra`` lists
+    more ``(key, description)`` pairs for the legend. Returns ``note(text)``, which shows a second
+    status line (``None`` keeps the current one) and renders.
+    """
     pl = scene.plotter
     status = {"shot": 0, "note": ""}
+    legend_text = "\n".join(f"{k:>10}  {v}" for k, v in (*KEYS[:-2], *extra, *KEYS[-2:]))
 
     def caption() -> str:
         # plain ASCII with commas: VTK's default font draws no '|'
         o = scene.options
         return (
             f"{o.pipeline},  weights {o.weights} per {o.weights_at},  "
-            f"mips {o.mips}{' (tinted)' if o.mip_view else ''},  "
+            f"mips {o.mips}{' (tinted)' if o.mip_view else ''}\n{'tone colours,  ' if o.tone_view else ''}"
             f"outline {'on' if o.outline_width > 0 else 'off'},  light {np.round(o.light_unit, 2).tolist()};  "
             "h: keys" + (f"\n{status['note']}" if status["note"] else "")
         )
 
     def refresh() -> None:
-        pl.add_text(caption(), position="lower_left", font_size=9, color="black", name="status")
+        line[0].SetInput(caption())  # the same text actor: no new actor
         pl.render()
+
+    def note(text: str | None) -> None:
+        if text is not None:
+            status["note"] = text
+        refresh()
 
     def light(yaw: float, pitch: float) -> None:
         scene.set_options(light_dir=_rotate(scene.options.light_unit, yaw, pitch))
@@ -74,9 +86,9 @@ def bind_keys(scene: HatchScene, outline_width: float, source: Path | None = Non
         refresh()
 
     def shot() -> None:
-        while Path(f"tamkit-preview-{status['shot']}.png").exists():
+        while Path(f"tamkit-{shot_name}-{status['shot']}.png").exists():
             status["shot"] += 1
-        path = Path(f"tamkit-preview-{status['shot']}.png")
+        path = Path(f"tamkit-{shot_name}-{status['shot']}.png")
         pl.render()  # the window is live: no show() here, unlike render_image
         try:
             write_screenshot(path, np.asarray(pl.screenshot(return_img=True)))
@@ -89,7 +101,7 @@ def bind_keys(scene: HatchScene, outline_width: float, source: Path | None = Non
             pl.remove_actor("keys")
             status["legend"] = False
         else:
-            pl.add_text(HELP, position="upper_left", font_size=8, color="gray", name="keys")
+            pl.add_text(legend_text, position="upper_left", font_size=8, color="gray", name="keys")
             status["legend"] = True
         pl.render()
 
@@ -99,7 +111,13 @@ def bind_keys(scene: HatchScene, outline_width: float, source: Path | None = Non
 
     # keys VTK's own interactor style would also act on ('r' resets the camera along the current
     # direction, '3' toggles stereo): handled first, and the style does not see them
-    own = {"r": lambda: view("front"), "1": lambda: view("front"), "2": lambda: view("side"), "3": lambda: view("top")}
+    own = {
+        "r": lambda: view("front"),
+        "1": lambda: view("front"),
+        "2": lambda: view("side"),
+        "3": lambda: view("top"),
+        "t": lambda: toggle("tone_view", False, True),
+    }
 
     def on_char(obj: object, event: str) -> None:
         action = own.get(pl.iren.interactor.GetKeySym())
@@ -107,6 +125,10 @@ def bind_keys(scene: HatchScene, outline_width: float, source: Path | None = Non
             action()
             pl.iren.interactor.GetCommand(tag).SetAbortFlag(1)
 
+    # a text actor at a fixed pixel size (a corner annotation would shrink it to fit the viewport)
+    line = [pl.add_text(caption(), position=(6, 6), font_size=7, color="black", name="status", render=False)]
+    if pl.iren is None:  # offscreen: the status line alone
+        return note
     tag = pl.iren.interactor.AddObserver("CharEvent", on_char, 10.0)
     pl.add_key_event("h", legend)
     step = math.radians(15)
@@ -123,7 +145,7 @@ def bind_keys(scene: HatchScene, outline_width: float, source: Path | None = Non
     pl.add_key_event("i", shot)
     if source is not None:
         watch_folder(scene, source, status, refresh)
-    pl.add_text(caption(), position="lower_left", font_size=9, color="black", name="status")
+    return note
 
 
 def watch_folder(scene: HatchScene, folder: Path, status: dict, refresh: Callable[[], None]) -> None:
@@ -134,8 +156,15 @@ def watch_folder(scene: HatchScene, folder: Path, status: dict, refresh: Callabl
     from tamkit.tam import load_tam
 
     watcher = ChangeWatcher(folder)
+    interactor = scene.plotter.iren.interactor
+    interactor.CreateRepeatingTimer(WATCH_MS)
+    last = [0.0]
 
     def tick(obj: object, event: str) -> None:
+        # every timer of the window raises TimerEvent: poll at WATCH_MS whatever else runs
+        if time.monotonic() - last[0] < 0.9 * WATCH_MS / 1000:
+            return
+        last[0] = time.monotonic()
         if not watcher.poll():
             return
         try:
@@ -145,6 +174,4 @@ def watch_folder(scene: HatchScene, folder: Path, status: dict, refresh: Callabl
             status["note"] = f"not reloaded: {e}; showing the last good set"
         refresh()
 
-    interactor = scene.plotter.iren.interactor
     interactor.AddObserver("TimerEvent", tick)
-    interactor.CreateRepeatingTimer(WATCH_MS)

@@ -10,8 +10,12 @@ KEYS = (
     ("m", "mip levels: authored / GPU-generated"),
     ("l", "tint each mip level with its own colour"),
     ("g", "pipeline: gamma (the seed's) / linear light"),
+    ("t", "tone colours: each pixel in the colours of the tones it shows"),
     ("1 / 2 / 3", "front / side / top view (r: front view)"),
     ("h", "show / hide this list"),
     ("i", "save a screenshot (tamkit-preview-N.png)"),
     ("q", "quit"),
 )
+
+#: Keys the studio adds to the preview's.
+STUDIO_KEYS = (("s", "save: settings as studio-N.toml and a full-size set studio-N/"),)

@@ -62,7 +62,7 @@ def test_the_window_shows_the_set_again_when_it_is_regenerated(tmp_path, x_windo
         pytest.skip("needs ImageMagick's import (make testdeps)")
     folder = tmp_path / "live"
     generate_folder(TamConfig(size=64, seed=1), folder)
-    mesh_rows = slice(0, 200)  # above the status line, whose text changes with each reload
+    mesh_rows = slice(0, 170)  # above the status lines, whose text changes with each reload
     w = x_window(preview(folder), tmp_path)
     w.key("2")  # side view: it must survive the reload
     before = w.capture(tmp_path / "before.png")[mesh_rows]

@@ -1,0 +1,217 @@
+"""The studio: offscreen (its state, strip, reloads, saves) and as a person uses it — a real window
+on a virtual X display, sliders dragged and keys sent with xdotool, the X server's pixels compared."""
+
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tamkit.generate.builder import build_tam
+from tamkit.generate.config import TamConfig
+from tamkit.generate.knobs import StudioSettings
+from tamkit.io.settings_file import read_toml
+from tamkit.render.studio import CONTROLS_WIDTH, STRIP_HEIGHT, Studio, slider_pixels, tone_strip
+from tamkit.shading.tone_colours import TONE_COLOURS
+from tamkit.tam import load_tam
+
+WINDOW = (480, 300)
+
+
+def mesh_area(img: np.ndarray, split: float = 1.0) -> np.ndarray:
+    """The A view's pixels above its status lines."""
+    h, w = img.shape[:2]
+    x0, x1 = int(CONTROLS_WIDTH * w) + 2, int(split * w) - 2
+    return img[: int((1 - STRIP_HEIGHT) * h * 0.8), x0:x1].astype(int)
+
+
+def strip_area(img: np.ndarray) -> np.ndarray:
+    h, w = img.shape[:2]
+    return img[int((1 - STRIP_HEIGHT) * h) + 24 :, int(CONTROLS_WIDTH * w) :].astype(int)
+
+
+def until(studio: Studio, seconds: float = 60.0) -> None:
+    end = time.monotonic() + seconds
+    while not studio.tick():
+        assert time.monotonic() < end, "no new TAM on screen"
+        time.sleep(0.005)
+
+
+@pytest.fixture
+def studio(tmp_path):
+    config = tmp_path / "style.toml"
+    config.write_text("seed = 2\n[stroke]\nwidth = 2.0\n")
+    s = Studio(
+        StudioSettings.from_values(read_toml(config)),
+        size=32,
+        off_screen=True,
+        window_size=WINDOW,
+        config_path=config,
+        save_dir=tmp_path,
+        save_size=64,
+        resolution=16,
+    )
+    yield s
+    s.close()
+
+
+def test_a_slider_change_is_built_in_the_background_and_shown(studio):
+    before = studio.screenshot()
+    studio.change("darkness", 0.45)
+    assert studio.tam.config.style.darkness != 0.45  # not yet: the build runs elsewhere
+    until(studio)
+    after = studio.screenshot()
+    assert studio.tam.config.style.darkness == 0.45 and studio.tam.config.seed == 2
+    assert np.abs(mesh_area(after) - mesh_area(before)).mean() > 1  # the mesh shows it
+    assert np.abs(strip_area(after) - strip_area(before)).mean() > 1  # and the strip
+    assert len(studio.latencies) == 1 and 0 < studio.latencies[0] < 60
+
+
+def test_only_the_newest_of_quick_changes_is_shown(studio):
+    for v in (3.0, 3.5, 4.0, 4.5):
+        studio.change("width", v)
+    until(studio)
+    time.sleep(0.3)
+    studio.tick()
+    assert studio.tam.config.style.width == 4.5
+
+
+def test_the_strip_shows_each_tone_at_native_resolution_over_its_colour(studio):
+    tam = studio.tam
+    strip = tone_strip(tam, 20, gap=6, chip=10)
+    assert strip.shape == (36, 6 + 6 * 26, 3)
+    for k, tone in enumerate(tam.tones):
+        x = 6 + 26 * k
+        level0 = tone.levels[0].image
+        np.testing.assert_array_equal(strip[:20, x : x + 20, 0], level0[:20, :20])
+        np.testing.assert_array_equal(strip[30, x], np.round(np.array(TONE_COLOURS[k + 1]) * 255))
+
+
+def test_the_tone_view_colours_the_mesh_by_tone(studio):
+    grey = studio.screenshot()
+    assert np.ptp(mesh_area(grey), axis=2).max() <= 2  # hatching is grey
+    studio.scenes.set_options(tone_view=True)
+    coloured = mesh_area(studio.screenshot())
+    assert (np.ptp(coloured, axis=2) > 60).mean() > 0.05  # a good part of it in the tones' colours
+
+
+def test_a_saved_settings_file_rebuilds_and_a_broken_one_is_named_and_ignored(studio):
+    cfg = studio.config_path
+    cfg.write_text("seed = 2\n[stroke]\nwidth = 4.0\n")
+    until(studio, 10.0)
+    assert studio.tam.config.style.width == 4.0
+    cfg.write_text("seed = = 2\n")
+    end = time.monotonic() + 2
+    while time.monotonic() < end:
+        assert not studio.tick()
+        time.sleep(0.02)
+    assert "not valid TOML" in studio.last_note and studio.tam.config.style.width == 4.0
+    cfg.write_text("[stroke]\nwidth = 99\n")
+    time.sleep(0.3)
+    for _ in range(20):
+        studio.tick()
+        time.sleep(0.02)
+    assert "stroke.width" in studio.last_note and studio.settings.config(32).style.width == 4.0
+
+
+def test_save_writes_the_settings_and_a_full_size_set_that_generate_reproduces(studio, tmp_path):
+    studio.change("curvature", 0.05)
+    until(studio)
+    folder, toml = studio.save()
+    assert (folder.name, toml.name) == ("studio-1", "studio-1.toml")
+    end = time.monotonic() + 60
+    while not (folder / "tam.json").exists():
+        studio.tick()
+        assert time.monotonic() < end
+        time.sleep(0.02)
+    time.sleep(0.2)
+    studio.tick()
+    assert "saved studio-1.toml" in studio.last_note
+    again = build_tam(TamConfig.from_dict(read_toml(toml)))  # what `tamkit generate --config` builds
+    saved = load_tam(folder)
+    assert again.config.size == 64 and again.config.style.curvature == 0.05
+    for a, b in zip(again.tones, saved.tones, strict=True):
+        for x, y in zip(a.levels, b.levels, strict=True):
+            np.testing.assert_array_equal(x.image, y.image)
+    (tmp_path / "studio-2.toml").write_text("mine")  # never written over: the next free name
+    folder2, toml2 = studio.save()
+    assert toml2.name == "studio-3.toml" and (tmp_path / "studio-2.toml").read_text() == "mine"
+
+
+def test_compare_shows_another_set_beside_with_the_same_light(tmp_path):
+    other = build_tam(TamConfig(size=32, style="ink", seed=9))
+    s = Studio(
+        StudioSettings.from_values({}), 32, off_screen=True, window_size=(640, 300), compare=other, resolution=16
+    )
+    try:
+        img = s.screenshot()
+        h, w = img.shape[:2]
+        split = (CONTROLS_WIDTH + 1) / 2
+        a = img[: int(0.6 * h), int(CONTROLS_WIDTH * w) : int(split * w)].astype(int)
+        b = img[: int(0.6 * h), int(split * w) : int(split * w) + a.shape[1]].astype(int)
+        assert np.abs(a - b).mean() > 1 and (b < 128).mean() > 0.02  # B is drawn, and is another set
+        s.scenes.set_options(light_dir=(-1.0, 0.0, 0.2))
+        b2 = s.screenshot()[: int(0.6 * h), int(split * w) : int(split * w) + a.shape[1]].astype(int)
+        assert np.abs(b2 - b).mean() > 1  # the light moved in B too
+    finally:
+        s.close()
+
+
+# ---------------------------------------------------------------------------- a real window
+
+
+def test_the_studio_window_as_a_person_uses_it(tmp_path, x_window):
+    if not shutil.which("import"):
+        pytest.skip("needs ImageMagick's import (make testdeps)")
+    size = (640, 400)
+    config = tmp_path / "mine.toml"
+    config.write_text("seed = 1\n[stroke]\nwidth = 2.0\n")
+    args = ["tamkit", "studio", "--config", str(config), "--size", "32", "--save-size", "32"]
+    w = x_window([*args, "--window-size", f"{size[0]}x{size[1]}", "--resolution", "24"], tmp_path, "tamkit studio")
+
+    def shot(name: str) -> np.ndarray:
+        return w.capture(tmp_path / f"{name}.png")
+
+    def changes(than: np.ndarray, seconds: float = 20.0) -> np.ndarray | None:
+        end = time.time() + seconds
+        while time.time() < end:
+            now = shot("now")
+            if np.abs(mesh_area(now) - mesh_area(than)).mean() > 1:
+                return now
+            time.sleep(0.2)
+        return None
+
+    first = shot("first")
+    # drag the darkness slider from its knob to the left: lighter ink, a new TAM on the mesh
+    x0, y = slider_pixels("darkness", 0.8, size)
+    x1, _ = slider_pixels("darkness", 0.3, size)
+    w.drag((x0, y), (x1, y))
+    dragged = changes(first)
+    assert dragged is not None, "the mesh did not change after the slider was dragged"
+    assert np.abs(strip_area(dragged) - strip_area(first)).mean() > 1  # the strip shows the new tones
+    # t: the tone colours on the mesh; t again: back to hatching
+    w.key("t")
+    assert (np.ptp(mesh_area(shot("tones")), axis=2) > 60).mean() > 0.05
+    w.key("t")
+    # s: settings and a full set written next to the config file, reproducible by generate
+    w.key("s", settle=0.1)
+    end = time.time() + 60
+    while not (tmp_path / "studio-1" / "tam.json").exists():
+        assert time.time() < end, "s did not save"
+        time.sleep(0.2)
+    saved = read_toml(tmp_path / "studio-1.toml")
+    assert abs(saved["stroke"]["darkness"] - 0.3) < 0.05 and saved["seed"] == 1  # the slider's value, the file's seed
+    exe = str(Path(sys.executable).with_name("tamkit"))
+    out = tmp_path / "again"
+    done = subprocess.run([exe, "generate", "--config", tmp_path / "studio-1.toml", "--out", out, "-q"], check=False)
+    assert done.returncode == 0
+    for a, b in zip(load_tam(out).tones, load_tam(tmp_path / "studio-1").tones, strict=True):
+        np.testing.assert_array_equal(a.levels[0].image, b.levels[0].image)
+    # the settings file saved in an editor: rebuilt from it
+    settled = shot("settled")
+    config.write_text("seed = 1\n[stroke]\nwidth = 5.0\n")
+    assert changes(settled, 10.0) is not None, "saving the settings file did not rebuild"
+    assert w.close() == 0
