@@ -1,6 +1,7 @@
 """Regenerate the pictures and measured tables in docs/ and README.md.
 
     python docs/make_figures.py          (or: make figures)
+    python docs/make_figures.py studio   (the studio's pictures alone)
 
 Everything here comes from running tamkit itself: the default TAM, the ink style, and
 `tamkit measure` on the reference set (the folder `TAMKIT_REFERENCE` names; by default the workplace's
@@ -144,12 +145,43 @@ def response_figures(tam: Path) -> None:
         write_rgb(IMAGES / f"{name}.png", response_png(r.diff, response_curves(r)))
 
 
+def studio_figures() -> None:
+    """The studio's window (rendered offscreen, the same layout as on screen): after two slider
+    moves, with the reference set beside it when it is here; and its tone view on the torus."""
+    from tamkit.generate.knobs import StudioSettings
+    from tamkit.render.studio import Studio
+    from tamkit.tam import load_tam
+
+    compare = load_tam(REFERENCE) if REFERENCE.is_dir() else None
+    studio = Studio(StudioSettings.from_values({}), 256, off_screen=True, compare=compare, compare_name=REFERENCE.name)
+    try:
+        for knob, value in (("width", 2.6), ("spread", 12.0)):
+            studio.sliders[knob].GetRepresentation().SetValue(value)
+            studio.change(knob, value)
+            while not studio.tick():
+                pass
+        write_rgb(IMAGES / "studio.png", studio.screenshot())
+    finally:
+        studio.close()
+    studio = Studio(StudioSettings.from_values({}), 256, mesh="torus", off_screen=True)
+    try:
+        studio.scenes.set_options(tone_view=True)
+        studio.note(None)
+        write_rgb(IMAGES / "studio_tone_view.png", studio.screenshot())
+    finally:
+        studio.close()
+
+
 def write_rgb(path: Path, rgb: np.ndarray) -> None:
     write_png(path, np.ascontiguousarray(rgb))
 
 
 def main() -> None:
     IMAGES.mkdir(parents=True, exist_ok=True)
+    if sys.argv[1:] == ["studio"]:  # python docs/make_figures.py studio: those pictures alone
+        studio_figures()
+        return
+    studio_figures()
     with tempfile.TemporaryDirectory() as tmp:
         tam = Path(tmp) / "default"
         generate_folder(TamConfig(), tam)
