@@ -172,6 +172,75 @@ def studio_figures() -> None:
         studio.close()
 
 
+def studio_window_shot() -> None:
+    """A screenshot of the real `tamkit studio` window, taken from a virtual X display after a
+    slider was dragged with the mouse (needs Xvfb, xdotool and ImageMagick; skipped without)."""
+    import time
+
+    from tamkit.render.studio import slider_pixels
+
+    if not all(shutil.which(t) for t in ("Xvfb", "xdotool", "import")):
+        print("no Xvfb/xdotool/import: skipping docs/images/studio_window.png", file=sys.stderr)
+        return
+    read, write = os.pipe()
+    xvfb = subprocess.Popen(
+        ["Xvfb", "-displayfd", str(write), "-screen", "0", "1280x800x24", "-nolisten", "tcp"], pass_fds=(write,)
+    )
+    os.close(write)
+    with os.fdopen(read) as f:
+        env = dict(os.environ, DISPLAY=f":{f.readline().strip()}")
+    env.pop("VTK_DEFAULT_OPENGL_WINDOW", None)
+    exe = str(Path(sys.executable).with_name("tamkit"))
+    with tempfile.TemporaryDirectory() as tmp:
+        studio = subprocess.Popen([exe, "studio", "--mesh", "torus", "--save-dir", tmp], env=env)
+        try:
+            window = ""
+            for _ in range(240):
+                found = subprocess.run(
+                    ["xdotool", "search", "--onlyvisible", "--name", "tamkit studio"],
+                    env=env,
+                    capture_output=True,
+                    text=True,
+                ).stdout.split()
+                if found:
+                    window = found[0]
+                    break
+                time.sleep(0.25)
+            time.sleep(2.0)
+            x0, y = slider_pixels("spread", 3.0, (1280, 800))
+            x1, _ = slider_pixels("spread", 20.0, (1280, 800))
+            subprocess.run(
+                [
+                    "xdotool",
+                    "mousemove",
+                    "--window",
+                    window,
+                    str(x0),
+                    str(y),
+                    "mousedown",
+                    "1",
+                    "sleep",
+                    "0.2",
+                    "mousemove",
+                    "--window",
+                    window,
+                    str(x1),
+                    str(y),
+                    "sleep",
+                    "0.2",
+                    "mouseup",
+                    "1",
+                ],
+                env=env,
+                check=True,
+            )
+            time.sleep(3.0)
+            subprocess.run(["import", "-window", window, str(IMAGES / "studio_window.png")], env=env, check=True)
+        finally:
+            studio.kill()
+            xvfb.terminate()
+
+
 def write_rgb(path: Path, rgb: np.ndarray) -> None:
     write_png(path, np.ascontiguousarray(rgb))
 
@@ -180,8 +249,10 @@ def main() -> None:
     IMAGES.mkdir(parents=True, exist_ok=True)
     if sys.argv[1:] == ["studio"]:  # python docs/make_figures.py studio: those pictures alone
         studio_figures()
+        studio_window_shot()
         return
     studio_figures()
+    studio_window_shot()
     with tempfile.TemporaryDirectory() as tmp:
         tam = Path(tmp) / "default"
         generate_folder(TamConfig(), tam)
