@@ -2,6 +2,7 @@
 
     python docs/make_figures.py          (or: make figures)
     python docs/make_figures.py studio   (the studio's pictures alone)
+    python docs/make_figures.py styles   (docs/styles.md's style-distance table alone)
 
 Everything here comes from running tamkit itself: the default TAM, the ink style, and
 `tamkit measure` on the reference set (the folder `TAMKIT_REFERENCE` names; by default the workplace's
@@ -241,6 +242,56 @@ def studio_window_shot() -> None:
             xvfb.terminate()
 
 
+def default_tone_at(L: float, size: int) -> np.ndarray:
+    """The default style's tone at lightness ``L``: the reference ladder with its nearest tone
+    moved to ``L`` (the others kept, still darkening), default directions; linear luminance."""
+    from tamkit.colour import srgb_to_linear
+    from tamkit.generate.builder import build_tam
+    from tamkit.generate.ladders import LADDERS
+
+    ladder = list(LADDERS["reference"].values(6))
+    k = int(np.argmin([abs(v - L) for v in ladder]))
+    ladder[k] = L
+    for j in range(k + 1, 6):
+        ladder[j] = min(ladder[j], ladder[j - 1] - 0.5)
+    for j in range(k - 1, -1, -1):
+        ladder[j] = max(ladder[j], min(99.9, ladder[j + 1] + 0.5))
+    tam = build_tam(TamConfig(size=size, ladder=ladder))
+    return srgb_to_linear(tam.tones[k].levels[0].image / 255.0)
+
+
+def style_table() -> None:
+    """docs/styles.md's table: the style distance of the default style from every drawn sample."""
+    from tamkit.measurement.samples import read_sample
+    from tamkit.measurement.style import style_distance, style_stats
+
+    shared = REFERENCE.parent
+    paths = sorted((shared / "jot-lib-hatching").glob("*.png")) + sorted(REFERENCE.glob("hatch_*.*"))
+    if not paths:
+        print(f"no samples in {shared}: skipping the table in docs/styles.md", file=sys.stderr)
+        return
+    rows = [
+        "| sample | L* | default: total | histogram | orientation | width | correlation | spectrum |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|",
+    ]
+    for path in paths:
+        sample = read_sample(path)
+        d = style_distance(
+            style_stats(sample.luminance), style_stats(default_tone_at(sample.L, sample.luminance.shape[0]))
+        )
+        c = d.components
+        rows.append(
+            f"| {path.parent.name}/{path.name} | {sample.L:.1f} | **{d.total:.2f}** | {c['histogram']:.2f} | "
+            f"{c['orientation']:.2f} | {c['width']:.2f} | {c['correlation']:.2f} | {c['spectrum']:.2f} |"
+        )
+    doc = DOCS / "styles.md"
+    text = doc.read_text()
+    start, end = "<!-- distance table: docs/make_figures.py -->", "<!-- end of table -->"
+    head, rest = text.split(start)
+    _, tail = rest.split(end)
+    doc.write_text(head + start + "\n" + "\n".join(rows) + "\n" + end + tail)
+
+
 def write_rgb(path: Path, rgb: np.ndarray) -> None:
     write_png(path, np.ascontiguousarray(rgb))
 
@@ -251,6 +302,10 @@ def main() -> None:
         studio_figures()
         studio_window_shot()
         return
+    if sys.argv[1:] == ["styles"]:  # python docs/make_figures.py styles: the style-distance table alone
+        style_table()
+        return
+    style_table()
     studio_figures()
     studio_window_shot()
     with tempfile.TemporaryDirectory() as tmp:
