@@ -126,19 +126,27 @@ class BackgroundBuilder:
         self._conn = Connection(ours.detach())
         self._requests = 0
         self.newest_build = 0
+        self.saves_pending: set[int] = set()
 
     def build(self, config: TamConfig) -> int:
         """Ask for a TAM; returns the request's number. An older build not yet finished is dropped."""
         self._requests += 1
         self.newest_build = self._requests
-        self._conn.send(("build", self._requests, config))
+        self._send(("build", self._requests, config))
         return self._requests
 
     def save(self, config: TamConfig, folder: Path, settings: Path, text: str) -> int:
         """Ask for a full set to be written to ``folder`` (refused if it exists) and ``text`` to ``settings``."""
         self._requests += 1
-        self._conn.send(("save", self._requests, config, Path(folder), Path(settings), text))
+        self._send(("save", self._requests, config, Path(folder), Path(settings), text))
+        self.saves_pending.add(self._requests)
         return self._requests
+
+    def _send(self, message: tuple) -> None:
+        try:
+            self._conn.send(message)
+        except OSError:  # a broken pipe: the worker is gone
+            raise TamkitError("the background builder stopped unexpectedly") from None
 
     def poll(self) -> list[BuildResult]:
         """Results that have arrived, oldest first, without waiting; builds older than the newest
@@ -147,8 +155,9 @@ class BackgroundBuilder:
         while self._conn.poll():
             try:
                 result = self._conn.recv()
-            except EOFError:
+            except (EOFError, OSError):
                 raise TamkitError("the background builder stopped unexpectedly") from None
+            self.saves_pending.discard(result.request)
             if result.tam is not None and result.request != self.newest_build:
                 continue
             out.append(result)
@@ -164,8 +173,16 @@ class BackgroundBuilder:
                         return result
         raise TimeoutError(f"no result for request {request} within {timeout:g} s")
 
-    def close(self) -> None:
-        """Stop the worker (a build in progress is abandoned)."""
+    def close(self, save_timeout: float = 120.0) -> None:
+        """Stop the worker: a build in progress is abandoned, saves asked for are finished first
+        (waiting up to ``save_timeout`` seconds)."""
+        end = time.monotonic() + save_timeout
+        while self.saves_pending and self._process.poll() is None and time.monotonic() < end:
+            if self._conn.poll(0.05):
+                try:
+                    self.poll()
+                except TamkitError:
+                    break
         if self._process.poll() is None:
             with contextlib.suppress(BrokenPipeError, OSError):
                 self._conn.send(None)

@@ -71,3 +71,10 @@ def test_close_stops_the_worker():
     start = time.monotonic()
     w.close()
     assert w._process.poll() is not None and time.monotonic() - start < 5
+
+
+def test_close_finishes_the_saves_asked_for(tmp_path):
+    w = BackgroundBuilder()
+    w.save(TamConfig(size=64, seed=3), tmp_path / "kept", tmp_path / "kept.toml", "seed = 3\n")
+    w.close()  # straight away: the save is not lost
+    assert (tmp_path / "kept" / "tam.json").exists() and (tmp_path / "kept.toml").read_text() == "seed = 3\n"

@@ -183,6 +183,7 @@ class Studio:
         self.save_size = save_size
         self.config_path = config_path
         self.overrides = dict(overrides or {})
+        geometry = load_mesh(mesh, resolution)  # a bad mesh is refused before any building
         self.builder = builder or BackgroundBuilder()
         self.window_size = window_size
         self.latencies: list[float] = []  # seconds from a change to the frame showing its TAM
@@ -190,8 +191,10 @@ class Studio:
         self._status: Callable[[str | None], None] = lambda text: None
         self.last_note = ""
         self._ready = False  # pyvista calls each slider's callback once as it is made: ignored
+        self._builder_lost = False
         first = self.builder.wait(self.builder.build(settings.config(size)))
         if first.tam is None:
+            self.builder.close()
             raise TamkitError(first.error or "the first build failed")
         self.tam = first.tam
         self.last_build_seconds = first.seconds
@@ -211,7 +214,6 @@ class Studio:
             viewports.append((split, STRIP_HEIGHT, 1, 1))
         for renderer, vp in zip(pl.renderers, viewports, strict=True):
             renderer.SetViewport(*vp)
-        geometry = load_mesh(mesh, resolution)
         options = options or PreviewOptions()
         compare_scene = None
         if compare is not None:
@@ -382,10 +384,21 @@ class Studio:
             self._set_style_title()
         self.request(config)
 
-    def request(self, config) -> int:
-        request = self.builder.build(config)
+    def request(self, config) -> int | None:
+        """Ask the worker for a build of ``config``; ``None`` if the worker is gone (said in the window)."""
+        if self._builder_lost:
+            return None
+        try:
+            request = self.builder.build(config)
+        except TamkitError as e:
+            self._lose_builder(e)
+            return None
         self.pending = {request: time.perf_counter()}
         return request
+
+    def _lose_builder(self, e: TamkitError) -> None:
+        self._builder_lost = True
+        self.note(f"{e}; restart the studio to build again")
 
     def _sync_sliders(self, skip: str = "") -> None:
         for name, knob in KNOBS.items():
@@ -395,7 +408,14 @@ class Studio:
     def tick(self) -> bool:
         """Show finished builds and saves, and reload a changed settings file; ``True`` if a new TAM went on screen."""
         shown = False
-        for result in self.builder.poll():
+        if self._builder_lost:
+            return False
+        try:
+            results = self.builder.poll()
+        except TamkitError as e:  # the worker died (killed, out of memory): say so once, keep the window
+            self._lose_builder(e)
+            return False
+        for result in results:
             shown |= self._show(result)
         if self._watcher is not None and time.monotonic() - self._last_config_poll >= CONFIG_POLL_MS / 1000:
             self._last_config_poll = time.monotonic()
@@ -459,8 +479,12 @@ class Studio:
             header=f"tamkit studio settings, saved {stamp}\n"
             f"regenerate: tamkit generate --config {toml.name} --out {stem}",
         )
-        self.builder.save(config, folder, toml, text)
-        self.note(f"saving {toml.name} and {folder.name}/ …")
+        try:
+            self.builder.save(config, folder, toml, text)
+        except TamkitError as e:
+            self._lose_builder(e)
+            return None
+        self.note(f"saving {toml.name} and {folder.name}/ ...")
         return folder, toml
 
     def screenshot(self) -> np.ndarray:

@@ -215,3 +215,14 @@ def test_the_studio_window_as_a_person_uses_it(tmp_path, x_window):
     config.write_text("seed = 1\n[stroke]\nwidth = 5.0\n")
     assert changes(settled, 10.0) is not None, "saving the settings file did not rebuild"
     assert w.close() == 0
+
+
+def test_a_dead_worker_is_named_in_the_window_which_stays_usable(studio):
+    studio.builder._process.kill()
+    studio.builder._process.wait()
+    studio.change("width", 3.3)
+    for _ in range(5):
+        assert not studio.tick()
+    assert "stopped" in studio.last_note
+    studio.scenes.set_options(tile_factor=2.0)  # the shading still answers
+    assert studio.screenshot().shape[:2] == (WINDOW[1], WINDOW[0])
