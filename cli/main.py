@@ -96,7 +96,7 @@ def plural(n: int, word: str) -> str:
     show_default=True,
     help="A fit: ladder's floor: the ideal's luminance at n.l = 0 (0.05 keeps the darkest tone from black).",
 )
-@click.option("--style", help=f"Stroke style: {' or '.join(STYLES)}.  [default: pencil]")
+@click.option("--style", help=f"Stroke style: {', '.join(STYLES)}.  [default: pencil]")
 @click.option(
     "--export",
     "export_formats",
@@ -408,7 +408,7 @@ def preview(
     type=click.Path(path_type=Path),
     help="TOML settings to start from; saving the file in an editor rebuilds from it.",
 )
-@click.option("--style", help=f"Stroke style to start from: {' or '.join(STYLES)}.  [default: pencil]")
+@click.option("--style", help=f"Stroke style to start from: {', '.join(STYLES)}.  [default: pencil]")
 @click.option("--size", type=int, default=256, show_default=True, help="Size of the TAM the studio builds.")
 @click.option("--seed", type=int, help="Random seed.  [default: 0]")
 @click.option("--ladder", help="Target tones, as for 'tamkit generate' (not fit:).  [default: reference]")
@@ -628,14 +628,21 @@ def _on_signal(signum: int, frame: object) -> None:
     raise Interrupted(signum)
 
 
-def _fail(message: str, code: int = 2) -> None:
-    """Print one line on stderr and exit (stdout is dropped: it may be the broken pipe)."""
+def _fail(message: str, code: int = 2, interrupted: bool = False) -> None:
+    """Print one line on stderr and exit (stdout is dropped: it may be the broken pipe).
+
+    ``interrupted``: the run was stopped part-way (temporary files are gone: the unwinding removed
+    them); exit at once, without the interpreter's shutdown, whose finalizers could complain about
+    a library stopped in the middle of loading (llvmlite prints tracebacks then).
+    """
     try:
         sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - replaced for good: nothing more goes to stdout
         print(f"tamkit: {message}", file=sys.stderr)
         sys.stderr.flush()
     except OSError:
         pass
+    if interrupted:
+        os._exit(code)
     sys.exit(code)
 
 
@@ -657,11 +664,12 @@ def main() -> None:
     except TamkitError as e:
         _fail(f"error: {describe(str(e))}")
     except (KeyboardInterrupt, click.Abort):
-        _fail("interrupted", 130)
+        _fail("interrupted", 130, interrupted=True)
     except Interrupted as e:
         _fail(
             "interrupted" if e.signum == signal.SIGINT else f"stopped by {signal.Signals(e.signum).name}",
             128 + e.signum,
+            interrupted=True,
         )
     except BrokenPipeError:
         _fail("error: standard output was closed before tamkit finished writing")

@@ -2,7 +2,7 @@
 
     python docs/make_figures.py          (or: make figures)
     python docs/make_figures.py studio   (the studio's pictures alone)
-    python docs/make_figures.py styles   (docs/styles.md's style-distance table alone)
+    python docs/make_figures.py styles   (docs/styles.md's pictures and style-distance table alone)
 
 Everything here comes from running tamkit itself: the default TAM, the ink style, and
 `tamkit measure` on the reference set (the folder `TAMKIT_REFERENCE` names; by default the workplace's
@@ -292,6 +292,27 @@ def style_table() -> None:
     doc.write_text(head + start + "\n" + "\n".join(rows) + "\n" + end + tail)
 
 
+def style_figures() -> None:
+    """Per built-in style: its six tones at native resolution (128 px crops of 512² level 0) and
+    the set on the torus, as docs/images/style_NAME.png."""
+    from tamkit.generate.builder import build_tam
+    from tamkit.generate.styles import STYLES
+    from tamkit.render.options import PreviewOptions
+    from tamkit.render.preview import render_preview
+
+    for name in STYLES:
+        tam = build_tam(TamConfig(style=name))
+        crops = [tone.levels[0].image[:128, :128] for tone in tam.tones]
+        gap = np.full((128, 4), 255, np.uint8)
+        strip = np.hstack(sum([[c, gap] for c in crops], [])[:-1])
+        strip = np.vstack(
+            [np.full((64, strip.shape[1]), 255, np.uint8), strip, np.full((64, strip.shape[1]), 255, np.uint8)]
+        )
+        mesh = render_preview(tam, "torus", PreviewOptions(tile_factor=2.0), (256, 256))
+        row = np.hstack([np.repeat(strip[..., None], 3, axis=2), np.full((256, 12, 3), 255, np.uint8), mesh])
+        write_rgb(IMAGES / f"style_{name}.png", row)
+
+
 def write_rgb(path: Path, rgb: np.ndarray) -> None:
     write_png(path, np.ascontiguousarray(rgb))
 
@@ -302,9 +323,11 @@ def main() -> None:
         studio_figures()
         studio_window_shot()
         return
-    if sys.argv[1:] == ["styles"]:  # python docs/make_figures.py styles: the style-distance table alone
+    if sys.argv[1:] == ["styles"]:  # python docs/make_figures.py styles: docs/styles.md's pictures and table
+        style_figures()
         style_table()
         return
+    style_figures()
     style_table()
     studio_figures()
     studio_window_shot()

@@ -94,8 +94,11 @@ def generate_folder(
     out = Path(out)
     with output_folder(out, TAM_SET, force, inputs) as tmp:
         from tamkit.generate.builder import build_tam  # numba's kernels: loaded only to build
+        from tamkit.generate.paper import deposit_maps
 
-        baseline = RandomPlacement(config.size, config.tones)
+        style = config.style
+        paper = deposit_maps(config.size, config.seed, style.grain, style.grain_scale, 1)
+        baseline = RandomPlacement(config.size, config.tones, deposit=paper[0] if paper else None)
         tam = build_tam(config, progress, on_full_size=baseline.add)
         report = measure(tam, source="tamkit generate", random_baseline=baseline.images())
         extra = report_files(report, tam, f"tamkit TAM — {describe(os.path.abspath(out)).rsplit('/', 1)[-1]}")

@@ -91,7 +91,13 @@ STROKE_COLUMNS: tuple[str, ...] = (
     "taper_end",  # the same at the end
     "tip",  # width at the very ends, as a fraction of the full width
     "pressure",  # how much lighter the ink is at the very ends (0 = even darkness, 1 = fades to nothing)
+    "pressure_shape",  # -1: heavier start, fading to 0 ink at the end ... 0: even ... 1: heavier end
+    "blob",  # extra ink and width where the pen lands (0 = none, 1 = twice the ink, 1.6x as wide)
+    "width_wobble",  # relative change of the width along the stroke (0 = none)
 )
+
+#: The columns a table written before ``pressure_shape`` existed holds; the later ones read as 0.
+STROKE_COLUMNS_V1: tuple[str, ...] = STROKE_COLUMNS[:16]
 
 #: Column index of each stroke table column.
 STROKE_COLUMN: dict[str, int] = {name: i for i, name in enumerate(STROKE_COLUMNS)}

@@ -119,3 +119,38 @@ def test_single_triangle_and_non_manifold_meshes_render(tmp_path):
             assert (img < 250).any()  # something was shaded
         finally:
             pl.close()
+
+
+@st.composite
+def stroke_styles(draw):
+    """Random styles over every parameter, kept to what a 128 px build finishes quickly: strokes at
+    least 0.75 px wide and 0.05 long, ink at least 0.3 dark (full ranges: tests/generate/test_kernels)."""
+    from tamkit.generate.styles import INTEGER_PARAMETERS, RANGES, StrokeStyle
+
+    sane = {"width": (0.75, 8.0), "length_min": (0.05, 1.0), "darkness": (0.3, 1.0), "batch": (1, 16)}
+    values = {}
+    for name, (lo, hi) in RANGES.items():
+        lo, hi = sane.get(name, (lo, hi))
+        values[name] = draw(st.integers(lo, hi) if name in INTEGER_PARAMETERS else st.floats(lo, hi))
+    values["length_max"] = max(values["length_max"], values["length_min"])
+    values["patch_size"] = draw(st.sampled_from([0.0, values["patch_size"] * 0.96 + 0.02]))
+    return StrokeStyle(**values)
+
+
+@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(seed=st.integers(0, 2**31), style=stroke_styles())
+def test_any_stroke_style_holds_tone_nesting_and_evenness(seed, style):
+    from tamkit.measurement.report import measure
+
+    # 128 px: on 64 px, a few texture-long strokes make the evenness figure noise, and a full paper
+    # tooth (grain 1) takes both it and the random baseline's to the paper's own pattern
+    cfg = TamConfig(size=128, seed=seed, style=style)
+    tam = build_tam(cfg)
+    for k, tone in enumerate(tam.tones):
+        for j, lv in enumerate(tone.levels):
+            assert abs(measure_tone(lv.image).L - cfg.ladder[k]) <= 0.5, (k, j)
+            if k:
+                assert (lv.image <= tam.tones[k - 1].levels[j].image).all()
+    report = measure(tam)
+    ratios = [t.uniformity / t.uniformity_random for t in report.tones if t.uniformity_random]
+    assert sum(ratios) / len(ratios) < 1.0  # more even than the same strokes at random places

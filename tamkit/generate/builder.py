@@ -23,7 +23,8 @@ from tamkit.colour import lightness_to_luminance, linear_to_code, luminance_to_l
 from tamkit.errors import ToneUnreachableError, WorkLimitError
 from tamkit.generate import kernels
 from tamkit.generate.config import TamConfig
-from tamkit.generate.strokes import rasterize, sample_strokes
+from tamkit.generate.paper import deposit_maps
+from tamkit.generate.strokes import patch_layout, rasterize, sample_strokes
 from tamkit.io.manifest import level_file
 from tamkit.names import STROKE_COLUMN, STROKE_COLUMNS
 from tamkit.tam import Level, Tam, Tone
@@ -139,18 +140,18 @@ class _Levels:
         )
         self.totals[m] -= removed
 
-    def score(self, candidates: np.ndarray, m: int) -> np.ndarray:
+    def score(self, candidates: np.ndarray, m: int, axis: np.ndarray | None = None) -> np.ndarray:
         """Goodness of candidates drawn at level ``m``: how much tone they would add, per unit length.
 
         Sampled along each centre line at every level the stroke would be drawn into (``m`` and
         finer): the reflectance under it (drawing over ink adds nothing) plus, with weight
         ``_SCALE_WEIGHT``, the local mean reflectance at each pyramid scale (a stroke beside
         existing ones adds less where the tone is measured coarsely). Averaging over a fixed
-        number of points makes it per unit length.
+        number of points makes it per unit length (``axis``: the points, default `_SAMPLES`).
         """
         return kernels.score(
             candidates,
-            _axis,
+            _axis if axis is None else axis,
             self.buffer,
             self.levels[: m + 1],
             self.sums,
@@ -163,7 +164,16 @@ class _Levels:
 _axis = np.linspace(-1.0, 1.0, _SAMPLES)
 
 
-def _land(stroke: np.ndarray, levels: _Levels, m: int, gap: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def score_axis(config: TamConfig) -> np.ndarray:
+    """The points a style's candidates are scored at: `_SAMPLES` of them, or one per pixel (at
+    least 2) for strokes shorter than that at full size (dots and dashes)."""
+    longest = config.style.length_max * config.size
+    return _axis if longest >= _SAMPLES else np.linspace(-1.0, 1.0, max(2, math.ceil(longest) + 1))
+
+
+def _land(
+    stroke: np.ndarray, levels: _Levels, m: int, gap: float, deposit: np.ndarray | None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Shorten a stroke so that the luminance it removes at level ``m`` equals ``gap``.
 
     Returns the shortened stroke and its rasterization. Secant steps on the length; the removed
@@ -174,7 +184,7 @@ def _land(stroke: np.ndarray, levels: _Levels, m: int, gap: float) -> tuple[np.n
     def removed(length: float) -> tuple[float, np.ndarray, np.ndarray, np.ndarray]:
         s = stroke.copy()
         s[_COL["length"]] = length
-        idx, fac = rasterize(s, levels.sizes[m])
+        idx, fac = rasterize(s, levels.sizes[m], deposit)
         return levels.gain(m, idx, fac), s, idx, fac
 
     lo, d_lo = 0.0, 0.0
@@ -219,6 +229,12 @@ class _Builder:
         self.offsets = [sum(s * s for s in stroked[:j]) for j in range(len(stroked))]
         self.buffer = np.ones(sum(s * s for s in stroked), dtype=np.float32)
         self.column = [self.buffer[o : o + s * s] for o, s in zip(self.offsets, stroked, strict=True)]
+        style = config.style
+        # the paper's share of ink per pixel, per level (none without grain)
+        self.deposit = deposit_maps(config.size, config.seed, style.grain, style.grain_scale, len(stroked)) or [
+            None
+        ] * len(stroked)
+        self.axis = score_axis(config)
         self.strokes: list[np.ndarray] = []
         self.tones: list[Tone] = []
         self.done = 0
@@ -241,29 +257,42 @@ class _Builder:
         """Add strokes at level ``m`` (drawn into it and every finer level) until it reaches ``target``."""
         cfg = self.config
         size = levels.sizes[m]
+        patches = (
+            [patch_layout(cfg.seed, d, cfg.style) for d in cfg.directions[tone]] if cfg.style.patch_size > 0 else None
+        )
         count = candidate_count(cfg, tone)
         # more strokes than would cover the level _MAX_LAYERS times over: the ink can't get there
         max_strokes = int(np.ceil(_MAX_LAYERS * size / (cfg.style.width * cfg.style.length_min)))
         accepted = 0
+        batch = int(cfg.style.batch)
         while levels.mean(m) - target > tol:
-            self.work += 1 + count * (m + 1) / 256
+            self.work += batch * (1 + count * (m + 1) / 256)
             if self.work > MAX_WORK:
                 raise _too_much_work(cfg, len(self.strokes))
-            cand = sample_strokes(self.rng, cfg.style, list(cfg.directions[tone]), count)
-            best = cand[int(np.argmax(levels.score(cand, m)))]
-            idx, fac = rasterize(best, size)
-            gap = levels.mean(m) - target
-            last = levels.gain(m, idx, fac) > gap
-            if last:
-                best, idx, fac = _land(best, levels, m, gap)
-            accepted += 1
-            if accepted > max_strokes:
-                raise ToneUnreachableError(
-                    f"tone {tone} (L* {cfg.ladder[tone]:g}) not reached at level {m} ({size}px) after "
-                    f"{max_strokes} strokes (L* {float(luminance_to_lightness(levels.mean(m))):.2f}): the ink is too "
-                    "light for this target; raise stroke.darkness or lighten the ladder"
-                )
-            self.accept(best, tone, m, levels, idx, fac)
+            # several strokes a round: half the candidates per stroke, as they are scored together
+            cand = sample_strokes(
+                self.rng, cfg.style, list(cfg.directions[tone]), max(count, count * batch // 2), patches
+            )
+            scores = levels.score(cand, m, self.axis)
+            # the best of the round, or its best `batch` (small strokes: a round per stroke is slow)
+            chosen = [int(np.argmax(scores))] if batch == 1 else np.argsort(-scores, kind="stable")[:batch].tolist()
+            for pick in chosen:
+                best = cand[pick]
+                idx, fac = rasterize(best, size, self.deposit[m])
+                gap = levels.mean(m) - target
+                last = levels.gain(m, idx, fac) > gap
+                if last:
+                    best, idx, fac = _land(best, levels, m, gap, self.deposit[m])
+                accepted += 1
+                if accepted > max_strokes:
+                    raise ToneUnreachableError(
+                        f"tone {tone} (L* {cfg.ladder[tone]:g}) not reached at level {m} ({size}px) after "
+                        f"{max_strokes} strokes (L* {float(luminance_to_lightness(levels.mean(m))):.2f}): the ink is "
+                        "too light for this target; raise stroke.darkness or lighten the ladder"
+                    )
+                self.accept(best, tone, m, levels, idx, fac)
+                if last or levels.mean(m) - target <= tol:
+                    break
             if last:
                 break
 
@@ -274,7 +303,7 @@ class _Builder:
         self.strokes.append(stroke)
         levels.add(m, idx, fac)
         for j in reversed(range(m)):
-            idx, fac = rasterize(stroke, self.sizes[j])
+            idx, fac = rasterize(stroke, self.sizes[j], self.deposit[j])
             levels.add(j, idx, fac)
         if self.on_full_size is not None:
             self.on_full_size(tone, idx, fac)  # level 0's footprint: the last one drawn

@@ -43,20 +43,33 @@ CONFIG_KEYS = (
 
 
 def default_directions(tones: int, angle: float = 0.0, cross: float = 90.0) -> tuple[tuple[float, ...], ...]:
-    """Direction schedule: the lighter half hatches at ``angle``, the darker half adds ``angle + cross``.
+    """Direction schedule: the lighter half hatches at ``angle``, the darker half adds ``angle + cross``,
+    and the darkest tones add diagonal layers: ``angle + cross / 2`` from the darkest sixth (at
+    least the darkest tone, from 4 tones on), ``angle − cross / 2`` from the darkest twelfth (from
+    12 tones on).
 
-    The first darker tone draws only crossing strokes, so the cross-hatching reads at once; later
-    tones draw from both directions.
+    The first tone of each new layer draws only that layer's strokes, so it reads at once; later
+    tones draw from every layer so far.
 
     Examples
     --------
     >>> default_directions(4)
-    ((0.0,), (0.0,), (90.0,), (0.0, 90.0))
+    ((0.0,), (0.0,), (90.0,), (45.0,))
+    >>> default_directions(6)[3:]
+    ((90.0,), (0.0, 90.0), (45.0,))
     """
-    light = (tones + 1) // 2
-    return tuple(
-        (angle,) if k < light else (angle + cross,) if k == light else (angle, angle + cross) for k in range(tones)
-    )
+    layers = [angle, angle + cross, angle + cross / 2, angle - cross / 2]
+    starts = [0, (tones + 1) // 2]
+    if tones >= 4:
+        starts.append(tones - max(1, tones // 6))
+    if tones >= 12:
+        starts.append(tones - max(1, tones // 12))
+    out = []
+    for k in range(tones):
+        opened = [i for i, start in enumerate(starts) if start <= k]
+        newest = opened[-1]
+        out.append((layers[newest],) if starts[newest] == k and newest > 0 else tuple(layers[i] for i in opened))
+    return tuple(out)
 
 
 @dataclass(frozen=True)

@@ -38,6 +38,11 @@ _TAPER0 = STROKE_COLUMN["taper_start"]
 _TAPER1 = STROKE_COLUMN["taper_end"]
 _TIP = STROKE_COLUMN["tip"]
 _PRESSURE = STROKE_COLUMN["pressure"]
+_SHAPE = STROKE_COLUMN["pressure_shape"]
+_BLOB = STROKE_COLUMN["blob"]
+_WOBBLE = STROKE_COLUMN["width_wobble"]
+#: How much wider a blob makes the stroke where the pen lands, at full strength.
+BLOB_WIDEN = 0.6
 
 #: numpy's block size for pairwise summation (``PW_BLOCKSIZE`` in its ``loops_utils.h``).
 _PW_BLOCK = 128
@@ -113,8 +118,11 @@ def pairwise_sum(a, start, n):
 
 
 @_jit
-def rasterize(s, n):
+def rasterize(s, n, deposit):
     """One stroke (a stroke-table row) into an ``n`` × ``n`` torus: ``(index, factor, overlaps)``.
+
+    ``deposit``: the paper's share of ink per pixel (flat, `tamkit.generate.paper`), or empty for
+    none.
 
     ``overlaps`` is true when the stroke's band is larger than the image, so that it may cover a
     pixel twice; the caller then merges repeated indices (`tamkit.generate.strokes.rasterize`).
@@ -129,9 +137,13 @@ def rasterize(s, n):
     half = 0.5 * length_px
     width, bend, amp = s[_WIDTH], s[_BEND], s[_AMP]
     cycles, phase = s[_CYCLES], s[_PHASE]
+    shape, blob, wobble = s[_SHAPE], s[_BLOB], s[_WOBBLE]
+    shaped = shape != 0.0 or blob != 0.0 or wobble != 0.0
+    # the widest the band gets (a blob and a wobble widen it); exactly `width` without them
+    widest = width * (1.0 + wobble) * (1.0 + BLOB_WIDEN * blob) if shaped else width
 
     # along the stroke: one entry per column of the walk
-    reach = (abs(bend) + abs(amp)) * length_px + 0.5 * width + 1.0
+    reach = (abs(bend) + abs(amp)) * length_px + 0.5 * widest + 1.0
     extent = half * abs(ux) + reach * abs(nx)
     x0 = math.floor(px - extent)
     cols = math.ceil(px + extent) + 1 - x0
@@ -163,19 +175,34 @@ def rasterize(s, n):
         q *= 2.0 - q
         ink = min(a + 0.5, half) - max(a - 0.5, -half)
         ink = max(min(ink, 1.0), 0.0)
-        inks[c] = ink * (ink_flat + ink_q * q)
-        half_ws[c] = w_tip + w_body * q
+        ink = ink * (ink_flat + ink_q * q)
+        half_w = w_tip + w_body * q
+        if shaped:
+            if shape > 0.0:  # heavier end: the ink rises along the stroke
+                ink *= 1.0 - shape * 0.5 * (1.0 - t)
+            elif shape < 0.0:  # heavier start: it falls
+                ink *= 1.0 + shape * 0.5 * (1.0 + t)
+            if wobble != 0.0:
+                half_w *= 1.0 + wobble * math.sin(1.5 * math.pi * (t + 1.0) + 1.7 * phase)
+            if blob != 0.0:
+                d = (a + half) / max(width, 1.0)  # widths from where the pen landed
+                bump = blob * math.exp(-d * d)
+                ink = min(ink * (1.0 + bump), 1.0)
+                half_w *= 1.0 + BLOB_WIDEN * bump
+        inks[c] = ink
+        half_ws[c] = half_w
         dxs[c], offs[c], bases[c] = dx, off, np.floor(yc)
         col_of[c] = x % n
 
     # across it: rows of the band around the centre line
     slope = math.atan(4 * abs(bend) + 2 * math.pi * cycles * abs(amp))
     cos_eff = max(math.cos(math.acos(min(abs(ux), 1.0)) + slope), 0.2)
-    rows = math.ceil((0.5 * width + 0.75) / cos_eff)
+    rows = math.ceil((0.5 * widest + 0.75) / cos_eff)
     foot = 0.5 * (abs(nx) + abs(ny))
     inv_foot = 1.0 / (2 * foot)
     row_shift = (0.5 - py) * ny
     span = 2 * rows + 1
+    papered = len(deposit) > 0
     index = np.empty(span * cols, dtype=np.int64)
     factor = np.empty(span * cols, dtype=np.float32)
     k = 0
@@ -192,6 +219,8 @@ def rasterize(s, n):
                 row = np.int64(bases[c] + (r - rows)) % n
                 col = col_of[c]
                 index[k] = col * n + row if swap else row * n + col
+                if papered:
+                    cov *= deposit[index[k]]
                 factor[k] = np.float32(1.0 - cov)
                 k += 1
     return index[:k], factor[:k], cols > n or span > n

@@ -25,7 +25,60 @@ from tamkit.names import STROKE_COLUMN, STROKE_COLUMNS
 _COL = STROKE_COLUMN
 
 
-def sample_strokes(rng: np.random.Generator, style: StrokeStyle, directions_deg: list[float], count: int) -> np.ndarray:
+#: Mixed into the set's seed for the patch layouts, so they are not the strokes' random stream.
+_PATCH_SALT = 0x9A7C4
+
+
+#: Patches are looked up on a grid this fine (texture units / cell) rather than by nearest centre.
+_PATCH_GRID = 128
+
+
+@functools.lru_cache(maxsize=64)
+def _patch_layout(seed: int, direction_deg: float, patch_size: float, spread: float) -> tuple[np.ndarray, np.ndarray]:
+    k = max(1, round(1.0 / patch_size))
+    rng = np.random.default_rng([int(seed), _PATCH_SALT, int(round(direction_deg * 1000)) % (1 << 32)])
+    ij = np.stack(np.meshgrid(np.arange(k), np.arange(k), indexing="ij"), -1).reshape(-1, 2)
+    centres = (ij + rng.random((k * k, 2))) / k
+    turn = np.radians(spread) * (2 * rng.random(k * k) - 1)
+    # which patch each grid cell lies in: the nearest centre on the torus (a Voronoi tiling)
+    g = (np.arange(_PATCH_GRID) + 0.5) / _PATCH_GRID
+    gx, gy = np.meshgrid(g, g, indexing="xy")
+    best = np.full(gx.shape, np.inf)
+    cell = np.zeros(gx.shape, dtype=np.int64)
+    for p, (cx, cy) in enumerate(centres):
+        dx = (gx - cx + 0.5) % 1.0 - 0.5
+        dy = (gy - cy + 0.5) % 1.0 - 0.5
+        d = dx * dx + dy * dy
+        closer = d < best
+        best[closer], cell[closer] = d[closer], p
+    cell.flags.writeable = False
+    turn.flags.writeable = False
+    return cell, turn
+
+
+def patch_layout(seed: int, direction_deg: float, style: StrokeStyle) -> tuple[np.ndarray, np.ndarray]:
+    """A direction family's patches: which patch each cell of a `_PATCH_GRID`² grid (texture units,
+    rows = y) lies in — a Voronoi tiling around jittered grid centres, tileable — and each patch's
+    turn from the family's direction (radians). The same family gets the same layout in every
+    tone, so later tones hatch on in the patches lighter ones started."""
+    return _patch_layout(int(seed), float(direction_deg), float(style.patch_size), float(style.patch_spread))
+
+
+def _patch_turn(layout: tuple[np.ndarray, np.ndarray], cx: np.ndarray, cy: np.ndarray) -> np.ndarray:
+    """The turn of the patch each point (texture units) lies in."""
+    cell, turn = layout
+    col = (np.floor(cx * _PATCH_GRID).astype(np.int64)) % _PATCH_GRID
+    row = (np.floor(cy * _PATCH_GRID).astype(np.int64)) % _PATCH_GRID
+    return turn[cell[row, col]]
+
+
+def sample_strokes(
+    rng: np.random.Generator,
+    style: StrokeStyle,
+    directions_deg: list[float],
+    count: int,
+    patches: list[tuple[np.ndarray, np.ndarray]] | None = None,
+) -> np.ndarray:
     """Draw ``count`` random candidate strokes of a style.
 
     Parameters
@@ -38,6 +91,8 @@ def sample_strokes(rng: np.random.Generator, style: StrokeStyle, directions_deg:
         Directions to choose from, degrees; each candidate takes one at random plus jitter.
     count : int
         Number of candidates.
+    patches : list, optional
+        Per direction, its `patch_layout`: a candidate is turned by its patch's turn.
 
     Returns
     -------
@@ -51,6 +106,11 @@ def sample_strokes(rng: np.random.Generator, style: StrokeStyle, directions_deg:
     s[:, _COL["cx"]] = u[:, 1]
     s[:, _COL["cy"]] = u[:, 2]
     s[:, _COL["angle"]] = dirs[pick] + np.radians(style.angle_jitter) * (2 * u[:, 3] - 1)
+    if patches:
+        for j, layout in enumerate(patches):
+            mine = pick == j
+            if mine.any():
+                s[mine, _COL["angle"]] += _patch_turn(layout, u[mine, 1], u[mine, 2])
     s[:, _COL["length"]] = style.length_min + (style.length_max - style.length_min) * u[:, 4]
     s[:, _COL["width"]] = style.width * (1 + style.width_jitter * (2 * u[:, 5] - 1))
     s[:, _COL["darkness"]] = np.clip(style.darkness + style.darkness_jitter * (2 * u[:, 6] - 1), 0.01, 1.0)
@@ -62,6 +122,9 @@ def sample_strokes(rng: np.random.Generator, style: StrokeStyle, directions_deg:
     s[:, _COL["taper_end"]] = style.taper_end
     s[:, _COL["tip"]] = style.tip
     s[:, _COL["pressure"]] = style.pressure
+    s[:, _COL["pressure_shape"]] = style.pressure_shape
+    s[:, _COL["blob"]] = style.blob
+    s[:, _COL["width_wobble"]] = style.width_wobble
     return s
 
 
@@ -112,7 +175,11 @@ def centre_line(strokes: np.ndarray, points: int) -> tuple[np.ndarray, np.ndarra
 # ---------------------------------------------------------------------------- rasterizer
 
 
-def rasterize(stroke: np.ndarray, size: int) -> tuple[np.ndarray, np.ndarray]:
+#: No paper grain: every pixel takes all of a stroke's ink.
+NO_PAPER = np.zeros(0)
+
+
+def rasterize(stroke: np.ndarray, size: int, deposit: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Rasterize one stroke into a ``size`` × ``size`` toroidal image.
 
     Parameters
@@ -121,6 +188,8 @@ def rasterize(stroke: np.ndarray, size: int) -> tuple[np.ndarray, np.ndarray]:
         One row of a stroke table (see `tamkit.names.STROKE_COLUMNS`).
     size : int
         Image width and height in pixels.
+    deposit : numpy.ndarray, optional
+        The paper's share of the ink per pixel, flat, at this size (`tamkit.generate.paper`).
 
     Returns
     -------
@@ -130,7 +199,8 @@ def rasterize(stroke: np.ndarray, size: int) -> tuple[np.ndarray, np.ndarray]:
     factor : numpy.ndarray
         ``float32`` reflectance factor ``1 - darkness * coverage`` for each index, in [0, 1).
     """
-    index, factor, overlaps = kernels.rasterize(np.ascontiguousarray(stroke, dtype=np.float64), size)
+    paper = NO_PAPER if deposit is None else deposit
+    index, factor, overlaps = kernels.rasterize(np.ascontiguousarray(stroke, dtype=np.float64), size, paper)
     if overlaps and len(index):  # the band is larger than the image: it may cover a pixel twice
         order = np.argsort(index, kind="stable")
         index, factor = index[order], factor[order]

@@ -17,8 +17,8 @@ from tamkit.errors import SettingError
 RANGES: dict[str, tuple[float, float]] = {
     "width": (0.25, 32.0),
     "width_jitter": (0.0, 0.9),
-    "length_min": (0.01, 1.0),
-    "length_max": (0.01, 1.0),
+    "length_min": (0.001, 1.0),
+    "length_max": (0.001, 1.0),
     "angle_jitter": (0.0, 90.0),
     "darkness": (0.05, 1.0),
     "darkness_jitter": (0.0, 1.0),
@@ -29,7 +29,21 @@ RANGES: dict[str, tuple[float, float]] = {
     "taper_end": (0.0, 1.0),
     "tip": (0.01, 1.0),
     "pressure": (0.0, 1.0),
+    "pressure_shape": (-1.0, 1.0),
+    "blob": (0.0, 1.0),
+    "width_wobble": (0.0, 0.9),
+    "grain": (0.0, 1.0),
+    "grain_scale": (0.5, 16.0),
+    "patch_size": (0.0, 0.5),
+    "patch_spread": (0.0, 90.0),
+    "batch": (1, 64),
 }
+
+#: Smallest patch (a fraction of the texture's width) other than 0 (no patches).
+MIN_PATCH = 0.02
+
+#: Parameters that take whole numbers.
+INTEGER_PARAMETERS = ("batch",)
 
 
 @dataclass(frozen=True)
@@ -68,6 +82,30 @@ class StrokeStyle:
     pressure : float
         Pen pressure falling off towards the ends, over the same taper lengths: the ink at the very
         ends is this fraction lighter (0 = even darkness along the stroke).
+    pressure_shape : float
+        Asymmetric pressure, −1 to 1: 1 is a stroke that starts light and ends heavy (the ink
+        rises linearly to full along it), −1 one that starts heavy and lifts off; 0 is even.
+    blob : float
+        A heavier spot where the pen lands, 0 to 1: up to twice the ink and 1.6 times the width
+        over about one stroke width from the start.
+    width_wobble : float
+        How much the width varies along the stroke, 0 to 0.9 (a fraction of the width, as the
+        pen's pressure changes).
+    grain : float
+        Paper tooth, 0 to 1: how much less ink the paper's valleys take than its peaks
+        (`tamkit.generate.paper`; the same paper under every tone and level).
+    grain_scale : float
+        Size of the paper's tooth at full size, pixels (0.5 to 16).
+    patch_size : float
+        Hand hatching's patches: the texture is split into patches about this wide (a fraction of
+        its width; 0 = no patches), and each direction family's strokes in a patch share one
+        angle, offset from the family's by up to ±``patch_spread`` degrees.
+    patch_spread : float
+        Largest turn of a patch from its family's direction, degrees.
+    batch : int
+        Strokes taken from each round of candidates, best first, 1 to 64 (1 = one per round, as
+        Praun et al.). Styles of many small strokes (stipple, sketchy patches) draw several per
+        round of ``batch`` times the candidates, which keeps them fast.
 
     Examples
     --------
@@ -94,12 +132,25 @@ class StrokeStyle:
     taper_end: float = 0.25
     tip: float = 0.3
     pressure: float = 0.4
+    pressure_shape: float = 0.0
+    blob: float = 0.0
+    width_wobble: float = 0.0
+    grain: float = 0.0
+    grain_scale: float = 1.5
+    patch_size: float = 0.0
+    patch_spread: float = 0.0
+    batch: int = 1
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not self.name:
             raise SettingError("style", f"a style's name must be a non-empty string, got {_checks.short(self.name)}")
         for key, (lo, hi) in RANGES.items():
-            object.__setattr__(self, key, _checks.number(f"stroke.{key}", getattr(self, key), lo, hi))
+            check = _checks.integer if key in INTEGER_PARAMETERS else _checks.number
+            object.__setattr__(self, key, check(f"stroke.{key}", getattr(self, key), lo, hi))
+        if 0.0 < self.patch_size < MIN_PATCH:  # at most 50 x 50 patches
+            raise SettingError(
+                "stroke.patch_size", f"must be 0 (no patches) or {MIN_PATCH:g} to 0.5, got {self.patch_size:g}"
+            )
         if self.length_min > self.length_max:
             raise SettingError(
                 "stroke.length_min", f"{self.length_min:g} exceeds stroke.length_max ({self.length_max:g})"
@@ -148,6 +199,132 @@ STYLES: dict[str, StrokeStyle] = {
         taper_end=0.35,
         tip=0.15,
         pressure=0.0,
+    ),
+    "soft-pencil": StrokeStyle(
+        name="soft-pencil",
+        width=3.0,
+        width_jitter=0.3,
+        length_min=0.25,
+        length_max=0.6,
+        angle_jitter=5.0,
+        darkness=0.55,
+        darkness_jitter=0.2,
+        curvature=0.02,
+        waviness=0.004,
+        taper_start=0.25,
+        taper_end=0.3,
+        pressure=0.5,
+        width_wobble=0.25,
+        grain=0.45,
+        grain_scale=0.8,
+    ),
+    "hard-pencil": StrokeStyle(
+        name="hard-pencil",
+        width=1.2,
+        width_jitter=0.1,
+        length_min=0.4,
+        length_max=0.9,
+        angle_jitter=2.0,
+        darkness=0.5,
+        darkness_jitter=0.1,
+        curvature=0.005,
+        waviness=0.001,
+        taper_start=0.1,
+        taper_end=0.2,
+        tip=0.5,
+        pressure=0.3,
+        grain=0.25,
+        grain_scale=0.6,
+    ),
+    "ink-pen": StrokeStyle(
+        name="ink-pen",
+        width=1.4,
+        width_jitter=0.05,
+        length_min=0.3,
+        length_max=0.7,
+        angle_jitter=2.0,
+        darkness=1.0,
+        darkness_jitter=0.0,
+        curvature=0.01,
+        waviness=0.0,
+        taper_start=0.02,
+        taper_end=0.3,
+        tip=0.2,
+        pressure=0.0,
+        pressure_shape=-0.1,
+        blob=0.4,
+    ),
+    "ballpoint": StrokeStyle(
+        name="ballpoint",
+        width=1.0,
+        width_jitter=0.1,
+        length_min=0.15,
+        length_max=0.4,
+        angle_jitter=6.0,
+        darkness=0.85,
+        darkness_jitter=0.1,
+        curvature=0.04,
+        waviness=0.01,
+        wave_cycles=1.5,
+        taper_start=0.1,
+        taper_end=0.1,
+        tip=0.6,
+        pressure=0.2,
+        blob=0.8,
+        width_wobble=0.15,
+    ),
+    "charcoal": StrokeStyle(
+        name="charcoal",
+        width=5.0,
+        width_jitter=0.3,
+        length_min=0.2,
+        length_max=0.5,
+        angle_jitter=8.0,
+        darkness=0.7,
+        darkness_jitter=0.2,
+        curvature=0.03,
+        taper_start=0.3,
+        taper_end=0.3,
+        tip=0.4,
+        pressure=0.6,
+        width_wobble=0.3,
+        grain=0.6,
+        grain_scale=0.7,
+    ),
+    "sketchy": StrokeStyle(
+        name="sketchy",
+        width=1.6,
+        width_jitter=0.2,
+        length_min=0.06,
+        length_max=0.14,
+        angle_jitter=4.0,
+        darkness=0.9,
+        darkness_jitter=0.1,
+        curvature=0.03,
+        taper_start=0.2,
+        taper_end=0.35,
+        pressure=0.3,
+        pressure_shape=-0.3,
+        patch_size=0.18,
+        patch_spread=40.0,
+        batch=8,
+    ),
+    "stipple": StrokeStyle(
+        name="stipple",
+        width=4.0,
+        width_jitter=0.25,
+        length_min=0.008,
+        length_max=0.01,
+        angle_jitter=90.0,
+        darkness=0.95,
+        darkness_jitter=0.05,
+        curvature=0.0,
+        waviness=0.0,
+        taper_start=0.5,
+        taper_end=0.5,
+        tip=0.7,
+        pressure=0.0,
+        batch=48,
     ),
 }
 

@@ -13,7 +13,7 @@ import numpy as np
 
 from tamkit.errors import InputError
 from tamkit.io import limits
-from tamkit.names import STROKE_COLUMNS
+from tamkit.names import STROKE_COLUMNS, STROKE_COLUMNS_V1
 
 #: Allowed range of each column (inclusive); ``tone`` and ``level`` must also be whole numbers
 #: below the set's tone and level counts. ``length`` and ``width`` must be above 0.
@@ -34,6 +34,9 @@ RANGES: dict[str, tuple[float, float]] = {
     "taper_end": (0.0, 1.0),
     "tip": (0.0, 1.0),
     "pressure": (0.0, 1.0),
+    "pressure_shape": (-1.0, 1.0),
+    "blob": (0.0, 1.0),
+    "width_wobble": (0.0, 0.9),
 }
 _POSITIVE = ("length", "width")
 
@@ -84,13 +87,14 @@ def csv_to_strokes(text: str, source: str, tones: int | None = None, levels: int
         length, more than `tamkit.io.limits.MAX_STROKE_ROWS` rows.
     """
     rows = list(csv.reader(io.StringIO(text)))
-    if not rows or tuple(rows[0]) != STROKE_COLUMNS:
+    header = tuple(rows[0]) if rows else ()
+    if header not in (STROKE_COLUMNS, STROKE_COLUMNS_V1):
         raise InputError(f"{source}: not a tamkit stroke table (header must be {','.join(STROKE_COLUMNS)})")
     if len(rows) - 1 > limits.MAX_STROKE_ROWS:
         raise InputError(f"{source}: {len(rows) - 1} strokes; at most {limits.MAX_STROKE_ROWS}")
     for i, r in enumerate(rows[1:], 2):
-        if len(r) != len(STROKE_COLUMNS):
-            raise InputError(f"{source}: line {i}: stroke table rows must have {len(STROKE_COLUMNS)} finite numbers")
+        if len(r) != len(header):
+            raise InputError(f"{source}: line {i}: stroke table rows must have {len(header)} finite numbers")
     try:
         data = np.array([[float(v) for v in r] for r in rows[1:]], dtype=np.float64)
     except ValueError:
@@ -98,6 +102,8 @@ def csv_to_strokes(text: str, source: str, tones: int | None = None, levels: int
     if data.size == 0:
         return np.zeros((0, len(STROKE_COLUMNS)))
     if not np.isfinite(data).all():
-        raise InputError(f"{source}: stroke table rows must have {len(STROKE_COLUMNS)} finite numbers")
+        raise InputError(f"{source}: stroke table rows must have {len(header)} finite numbers")
+    if len(header) < len(STROKE_COLUMNS):  # an older table: the later columns are 0 (no effect)
+        data = np.hstack([data, np.zeros((len(data), len(STROKE_COLUMNS) - len(header)))])
     check_strokes(data, source, tones, levels)
     return data

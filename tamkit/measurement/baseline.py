@@ -18,8 +18,11 @@ class RandomPlacement:
     rasterizes them afresh and gives the same images bit for bit.
     """
 
-    def __init__(self, size: int, tones: int, seed: int = 0):
+    def __init__(self, size: int, tones: int, seed: int = 0, deposit: np.ndarray | None = None):
         self.size, self.tones = size, tones
+        # on grained paper a moved stroke takes the paper's ink share at its new place: random
+        # strokes on the same sheet (else the sheet's own pattern would count against tamkit)
+        self._deposit = deposit
         self._rng = np.random.default_rng(seed)
         self._image = np.ones(size * size, dtype=np.float32)
         self._done: list[np.ndarray] = []
@@ -31,6 +34,10 @@ class RandomPlacement:
         dy, dx = self._rng.integers(0, self.size, 2).tolist()
         row, col = np.divmod(index, self.size)
         moved = ((row + dy) % self.size) * self.size + (col + dx) % self.size
+        if self._deposit is not None:
+            here = self._deposit[index]
+            ink = np.where(here > 1e-9, (1.0 - factor.astype(np.float64)) / np.maximum(here, 1e-9), 0.0)
+            factor = np.clip(1.0 - ink * self._deposit[moved], 0.0, 1.0).astype(np.float32)
         self._image[moved] *= factor
 
     def images(self) -> list[np.ndarray]:
@@ -41,11 +48,14 @@ class RandomPlacement:
         return out
 
 
-def random_placement(strokes: np.ndarray, size: int, tones: int, seed: int = 0) -> list[np.ndarray]:
-    """`RandomPlacement` images of a stroke table (rows in the order they were drawn)."""
+def random_placement(
+    strokes: np.ndarray, size: int, tones: int, seed: int = 0, deposit: np.ndarray | None = None
+) -> list[np.ndarray]:
+    """`RandomPlacement` images of a stroke table (rows in the order they were drawn); ``deposit``:
+    the set's paper at full size, as the builder drew with (`tamkit.generate.paper`)."""
     from tamkit.generate.strokes import rasterize  # numba's kernels: loaded only when there are strokes
 
-    rp = RandomPlacement(size, tones, seed)
+    rp = RandomPlacement(size, tones, seed, deposit)
     for stroke in strokes:
-        rp.add(int(stroke[STROKE_COLUMN["tone"]]), *rasterize(stroke, size))
+        rp.add(int(stroke[STROKE_COLUMN["tone"]]), *rasterize(stroke, size, deposit))
     return rp.images()

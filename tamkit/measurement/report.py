@@ -338,6 +338,20 @@ def made_levels(tam: Tam) -> list[MadeLevels] | None:
     return out
 
 
+def _paper_of(tam: Tam, size: int) -> np.ndarray | None:
+    """The paper a tamkit set was drawn on (its full-size deposit map), from its parameters."""
+    params = tam.parameters or {}
+    style = params.get("style") if isinstance(params, dict) else None
+    grain = style.get("grain", 0.0) if isinstance(style, dict) else 0.0
+    if not isinstance(grain, int | float) or grain <= 0:
+        return None
+    from tamkit.generate.paper import deposit_maps
+
+    scale = style.get("grain_scale", 1.5)
+    maps = deposit_maps(size, int(params.get("seed", 0)), float(grain), float(scale), 1)
+    return maps[0] if maps else None
+
+
 def measure(
     tam: Tam,
     source: str = "tamkit.measure",
@@ -374,7 +388,8 @@ def measure(
     limits = limits or Limits()
     targets = tam.targets
     if random_baseline is None and tam.strokes is not None and len(tam.strokes):
-        random_baseline = random_placement(tam.strokes, tam.tones[0].levels[0].size[0], len(tam.tones))
+        size = tam.tones[0].levels[0].size[0]
+        random_baseline = random_placement(tam.strokes, size, len(tam.tones), deposit=_paper_of(tam, size))
     flags: list[Flag] = []
     tones = [
         _measure_tone(

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import contextlib
 import math
+import signal
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import numpy as np
@@ -32,7 +34,41 @@ def run(scene: HatchScene, outline_width: float, source: Path | None = None) -> 
     """Open the window and handle keys until it is closed; with ``source``, show that folder
     again whenever it changes (see `watch_folder`)."""
     bind_keys(scene, outline_width, source)
-    scene.plotter.show(title="tamkit preview")
+    with closed_by_signals(scene.plotter):
+        scene.plotter.show(title="tamkit preview")
+
+
+#: How often a window lets Python look at signals that arrived (Ctrl-C, kill), milliseconds.
+SIGNAL_POLL_MS = 200
+
+
+@contextlib.contextmanager
+def closed_by_signals(plotter) -> Iterator[None]:
+    """While a window's event loop runs: Ctrl-C, SIGTERM or SIGHUP close the window, and once it
+    has closed the signal is raised again for the handlers that were there before (the command
+    line's: one line, exit 128 + n).
+
+    VTK's loop runs in C++: a Python signal handler runs only when Python code does, and an
+    exception raised there is printed by VTK and swallowed. So the handlers here only note the
+    signal and end the loop, and a repeating timer gives them a chance to run.
+    """
+    caught: list[int] = []
+
+    def note(signum: int, frame: object) -> None:
+        caught.append(signum)
+        plotter.iren.interactor.TerminateApp()
+
+    names = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+    before = {sig: signal.signal(sig, note) for sig in names}
+    plotter.iren.interactor.AddObserver("TimerEvent", lambda obj, event: None)
+    plotter.iren.interactor.CreateRepeatingTimer(SIGNAL_POLL_MS)
+    try:
+        yield
+    finally:
+        for sig, handler in before.items():
+            signal.signal(sig, handler)
+    if caught:
+        signal.raise_signal(caught[0])
 
 
 def bind_keys(

@@ -25,7 +25,7 @@ from tamkit.generate.knobs import KNOBS, StudioSettings, style_name_at
 from tamkit.io.settings_file import read_toml, to_toml
 from tamkit.io.watch import ChangeWatcher, file_signature
 from tamkit.render.camera import CameraView
-from tamkit.render.interactive import bind_keys
+from tamkit.render.interactive import bind_keys, closed_by_signals
 from tamkit.render.keys import STUDIO_KEYS
 from tamkit.render.meshes import load_mesh
 from tamkit.render.options import PreviewOptions
@@ -513,6 +513,7 @@ def run_studio(studio: Studio) -> None:
     interactor.AddObserver("TimerEvent", on_timer)
     interactor.CreateRepeatingTimer(POLL_MS)
     try:
-        pl.show(title="tamkit studio")
+        with closed_by_signals(pl):
+            pl.show(title="tamkit studio")
     finally:
         studio.builder.close()

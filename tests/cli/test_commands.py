@@ -81,7 +81,7 @@ def test_bad_generate_input_is_one_line_exit_2_nothing_written(run_cli, tmp_path
     [
         ("colour = 3\n", "colour: unknown config key"),
         ("[stroke]\nwidth = 0\n", "stroke.width: must lie in [0.25, 32], got 0"),
-        ("[stroke]\nlength_max = -1\n", "stroke.length_max: must lie in [0.01, 1], got -1"),
+        ("[stroke]\nlength_max = -1\n", "stroke.length_max: must lie in [0.001, 1], got -1"),
         ("[stroke]\nshade = 1\n", "stroke.shade: unknown key"),
         ("size = [1\n", "not valid TOML"),
     ],

@@ -156,7 +156,7 @@ def test_huge_light_direction_still_lights(tam):
 def test_signals_clean_up_and_exit_128_plus_n(tmp_path, sig):
     (tmp_path / "s").mkdir()
     p = subprocess.Popen(
-        [EXE, "generate", "--out", tmp_path / "s" / "tam", "--size", "512", "-q"],
+        [EXE, "generate", "--out", tmp_path / "s" / "tam", "--size", "2048", "-q"],  # long enough to be stopped mid-run
         stderr=subprocess.PIPE,
         text=True,
     )

@@ -12,7 +12,7 @@ def test_defaults():
     cfg = TamConfig()
     assert (cfg.size, cfg.tones, cfg.seed, cfg.levels) == (512, 6, 0, 10)
     assert cfg.ladder == REFERENCE_LADDER and cfg.style.name == "pencil" and cfg.ladder_name == "reference"
-    assert cfg.directions == ((0.0,), (0.0,), (0.0,), (90.0,), (0.0, 90.0), (0.0, 90.0))
+    assert cfg.directions == ((0.0,), (0.0,), (0.0,), (90.0,), (0.0, 90.0), (45.0,))  # a third layer
 
 
 def test_tones_follow_a_custom_ladder_and_a_named_ladder_follows_tones():
@@ -72,8 +72,8 @@ BAD = [
     ({"stroke": {"width": -2}}, r"stroke.width: must lie in \[0.25, 32\]"),
     ({"stroke": {"width": 1e-6}}, r"stroke.width: must lie in \[0.25, 32\]"),
     ({"stroke": {"width": "2"}}, "stroke.width: expected a number"),
-    ({"stroke": {"length_min": 0}}, r"stroke.length_min: must lie in \[0.01, 1\]"),
-    ({"stroke": {"length_max": -0.5}}, r"stroke.length_max: must lie in \[0.01, 1\]"),
+    ({"stroke": {"length_min": 0}}, r"stroke.length_min: must lie in \[0.001, 1\]"),
+    ({"stroke": {"length_max": -0.5}}, r"stroke.length_max: must lie in \[0.001, 1\]"),
     ({"stroke": {"length_min": 0.9, "length_max": 0.5}}, "exceeds stroke.length_max"),
     ({"stroke": {"darkness": 1.5}}, r"stroke.darkness: must lie in \[0.05, 1\]"),
     ({"stroke": {"wave_cycles": 1e308}}, r"stroke.wave_cycles: must lie in \[0, 32\]"),

@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from tamkit.generate import kernels
 from tamkit.generate.builder import _SCALE_WEIGHT, _Levels
 from tamkit.generate.strokes import rasterize, sample_strokes
-from tamkit.generate.styles import RANGES, StrokeStyle
+from tamkit.generate.styles import INTEGER_PARAMETERS, RANGES, StrokeStyle
 from tamkit.names import STROKE_COLUMN
 
 from . import numpy_reference as ref
@@ -22,11 +22,16 @@ def test_pairwise_sum_adds_as_numpy_does(n):
     assert kernels.pairwise_sum(a, 5, n) == a[5:].sum()
 
 
+#: The columns the numpy rasterizer knew; the later ones are 0 when comparing with it.
+OLD = len(ref.Stroke._fields)
+
+
 def _style(draw) -> StrokeStyle:
     values = {}
     for name, (lo, hi) in RANGES.items():
-        values[name] = draw(st.floats(lo, hi, allow_nan=False))
+        values[name] = draw(st.integers(lo, hi) if name in INTEGER_PARAMETERS else st.floats(lo, hi, allow_nan=False))
     values["length_max"] = max(values["length_max"], values["length_min"])
+    values["patch_size"] = 0.0 if values["patch_size"] < 0.02 else values["patch_size"]  # 0 or 0.02 up
     return StrokeStyle(**values)
 
 
@@ -38,8 +43,9 @@ styles = st.composite(lambda draw: _style(draw))()
 def test_rasterize_matches_the_numpy_rasterizer(style, seed, size):
     rng = np.random.default_rng(seed)
     for stroke in sample_strokes(rng, style, [0.0, 37.0, 90.0, 133.0], 6):
+        stroke[OLD:] = 0.0  # pressure shape, blob, wobble: not in the old rasterizer
         index, factor = rasterize(stroke, size)
-        want_index, want_factor = ref.rasterize(stroke, size)
+        want_index, want_factor = ref.rasterize(stroke[:OLD], size)
         assert index.dtype == want_index.dtype and factor.dtype == want_factor.dtype == np.float32
         np.testing.assert_array_equal(index, want_index)
         np.testing.assert_array_equal(factor, want_factor)
@@ -57,13 +63,14 @@ def test_levels_measure_draw_and_score_as_before(style, seed, scales, size):
     old = [ref.Level(img, s, scales) for img, s in zip(images, sizes, strict=True)]
     for _ in range(12):
         cands = sample_strokes(rng, style, [0.0, 45.0, 90.0], 9)
+        cands[:, OLD:] = 0.0
         m = int(rng.integers(len(sizes)))
         got = levels.score(cands, m)
         want = ref.score(old[: m + 1], cands)
         np.testing.assert_array_equal(got, want)
         best = cands[int(np.argmax(want))]
         for j in reversed(range(m + 1)):
-            idx, fac = ref.rasterize(best, sizes[j])
+            idx, fac = ref.rasterize(best[:OLD], sizes[j])
             assert levels.gain(j, idx, fac) == old[j].gain(idx, fac)
             levels.add(j, idx, fac)
             old[j].add(idx, fac)
@@ -82,6 +89,6 @@ def test_a_band_larger_than_the_image_covers_each_pixel_once():
         stroke[STROKE_COLUMN[name]] = value
     index, factor = rasterize(stroke, 4)
     assert len(np.unique(index)) == len(index) <= 16
-    want_index, want_factor = ref.rasterize(stroke, 4)
+    want_index, want_factor = ref.rasterize(stroke[:OLD], 4)
     np.testing.assert_array_equal(index, want_index)
     np.testing.assert_array_equal(factor, want_factor)

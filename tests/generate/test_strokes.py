@@ -108,3 +108,57 @@ def test_pressure_lightens_the_ends_not_the_middle():
     assert pressed[:, 64].sum() == pytest.approx(even[:, 64].sum(), rel=1e-6)
     end = int(128 * 0.2) + 2
     assert pressed[:, end].sum() < 0.5 * even[:, end].sum()
+
+
+def along(img: np.ndarray, row: int) -> np.ndarray:
+    """Ink per column of a horizontal stroke's band around ``row``."""
+    return (1 - img[row - 6 : row + 7]).sum(axis=0)
+
+
+def shaped(**extra) -> np.ndarray:
+    s = straight(cx=0.5, cy=0.5, length=0.6, width=3.0, darkness=0.8)
+    for k, v in extra.items():
+        s[COL[k]] = v
+    return s
+
+
+def test_pressure_shape_moves_the_weight_to_one_end():
+    size = 128
+    heavy_end = along(render_strokes(shaped(pressure_shape=1.0)[None], size), 64)
+    heavy_start = along(render_strokes(shaped(pressure_shape=-1.0)[None], size), 64)
+    x0, x1 = 64 - 38 + 4, 64 + 38 - 4  # inside the stroke, away from the caps
+    assert heavy_end[x1] > 5 * heavy_end[x0] and heavy_start[x0] > 5 * heavy_start[x1]
+    even = along(render_strokes(shaped()[None], size), 64)
+    assert abs(even[x0] - even[x1]) < 0.05 * even[x0]
+
+
+def test_a_blob_darkens_and_widens_where_the_pen_lands_and_ink_never_passes_black():
+    size = 128
+    blob = render_strokes(shaped(blob=1.0, darkness=0.5)[None], size)
+    plain = render_strokes(shaped(darkness=0.5)[None], size)
+    start = 26  # the stroke runs from x = 25.6 to 102.4
+    assert along(blob, 64)[start] > 2.0 * along(plain, 64)[start]  # twice the ink, wider
+    assert np.allclose(along(blob, 64)[64:100], along(plain, 64)[64:100], rtol=0.02)  # the rest unchanged
+    black = render_strokes(shaped(blob=1.0, darkness=1.0)[None], size)
+    assert black.min() == 0.0 and (black >= 0.0).all()  # solid black at most, never below
+
+
+def test_width_wobble_varies_the_width_along_the_stroke():
+    size = 128
+    cols = along(render_strokes(shaped(width_wobble=0.6, wave_phase=0.3)[None], size), 64)[34:94]
+    flat = along(render_strokes(shaped(wave_phase=0.3)[None], size), 64)[34:94]
+    assert cols.max() / cols.min() > 1.8 and flat.max() / flat.min() < 1.05
+
+
+def test_patches_share_one_angle_within_a_patch_and_differ_between_them():
+    from tamkit.generate.strokes import patch_layout
+    from tamkit.generate.styles import StrokeStyle
+
+    style = StrokeStyle(angle_jitter=0.0, patch_size=0.25, patch_spread=40.0)
+    layout = patch_layout(3, 0.0, style)
+    s = sample_strokes(np.random.default_rng(0), style, [0.0], 4000, [layout])
+    cell, turn = layout
+    angles = np.degrees(s[:, COL["angle"]])
+    assert len(np.unique(np.round(angles, 9))) == len(np.unique(turn))  # one angle per patch
+    assert np.ptp(np.degrees(turn)) > 30 and np.abs(angles).max() <= 40.0 + 1e-9
+    assert patch_layout(3, 0.0, style) is layout and patch_layout(3, 90.0, style)[1].tolist() != turn.tolist()

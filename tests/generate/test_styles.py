@@ -33,3 +33,43 @@ def test_overrides():
         STYLES["ink"].with_overrides({"wobble": 1})
     with pytest.raises(SettingError, match="stroke.width: expected a number"):
         dataclasses.replace(STYLES["ink"], width=True)
+
+
+PRESETS = ("soft-pencil", "hard-pencil", "ink-pen", "ballpoint", "charcoal", "sketchy", "stipple")
+
+
+def test_the_presets_issue_10_asks_for_exist_and_read_as_toml_bases():
+    from tamkit.generate.config import TamConfig
+
+    assert set(PRESETS) <= set(STYLES)
+    cfg = TamConfig.from_dict({"style": "charcoal", "stroke": {"width": 6.0}})
+    assert cfg.style.width == 6.0 and cfg.style.grain == STYLES["charcoal"].grain
+
+
+@pytest.mark.parametrize("name", sorted(STYLES))
+def test_every_style_holds_tone_at_every_level_and_nests(name):
+    from tamkit.colour import measure_tone
+    from tamkit.generate.builder import build_tam
+    from tamkit.generate.config import TamConfig
+    from tamkit.measurement.report import measure
+
+    cfg = TamConfig(size=128, style=name, seed=1)
+    tam = build_tam(cfg)
+    for k, tone in enumerate(tam.tones):
+        for j, lv in enumerate(tone.levels):
+            assert abs(measure_tone(lv.image).L - cfg.ladder[k]) <= 0.5, (k, j)
+            if k:
+                assert (lv.image <= tam.tones[k - 1].levels[j].image).all(), (k, j)
+    report = measure(tam)
+    assert not [f for f in report.flags if f.kind.value != "seam"], report.flags  # tone, drift, order, nesting
+    ratios = [t.uniformity / t.uniformity_random for t in report.tones if t.uniformity_random]
+    assert ratios and sum(ratios) / len(ratios) < 1.0  # placed more evenly than at random
+
+
+def test_tiny_patches_are_refused_not_allocated():
+    from tamkit.errors import SettingError
+    from tamkit.generate.styles import StrokeStyle
+
+    with pytest.raises(SettingError, match="stroke.patch_size"):
+        StrokeStyle(patch_size=1e-6)
+    assert StrokeStyle(patch_size=0.0).patch_size == 0.0

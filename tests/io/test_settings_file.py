@@ -6,7 +6,7 @@ from hypothesis import strategies as st
 
 from tamkit.errors import InputError
 from tamkit.generate.config import TamConfig
-from tamkit.generate.styles import RANGES, STYLES, StrokeStyle
+from tamkit.generate.styles import INTEGER_PARAMETERS, RANGES, STYLES, StrokeStyle
 from tamkit.io.settings_file import read_toml, to_toml
 
 
@@ -15,7 +15,13 @@ from tamkit.io.settings_file import read_toml, to_toml
     style=st.sampled_from(list(STYLES)),
     seed=st.integers(0, 2**63 - 1),
     size=st.sampled_from([8, 64, 512]),
-    params=st.fixed_dictionaries({k: st.floats(lo, hi) for k, (lo, hi) in RANGES.items() if "length" not in k}),
+    params=st.fixed_dictionaries(
+        {
+            k: st.integers(lo, hi) if k in INTEGER_PARAMETERS else st.floats(lo, hi)
+            for k, (lo, hi) in RANGES.items()
+            if "length" not in k
+        }
+    ),
 )
 def test_a_config_written_as_toml_reads_back_equal(tmp_path_factory, style, seed, size, params):
     cfg = TamConfig(size=size, seed=seed, style=StrokeStyle(name=style, **params), ladder="even")

@@ -52,3 +52,15 @@ def test_values_out_of_range_are_refused(values, message):
     with pytest.raises(InputError, match=message):
         csv_to_strokes(one_row(**values), "t", tones=6, levels=6)
     assert csv_to_strokes(one_row(), "t", tones=6, levels=6).shape == (1, len(STROKE_COLUMNS))
+
+
+def test_a_table_written_before_the_pressure_shape_columns_reads_with_them_zero():
+    from tamkit.io.stroke_table import csv_to_strokes, strokes_to_csv
+    from tamkit.names import STROKE_COLUMNS, STROKE_COLUMNS_V1
+
+    row = np.zeros((1, len(STROKE_COLUMNS)))
+    row[0, 2:8] = 0.5, 0.5, 0.1, 0.3, 2.0, 0.8
+    new = strokes_to_csv(row)
+    old_lines = [",".join(line.split(",")[: len(STROKE_COLUMNS_V1)]) for line in new.splitlines()]
+    back = csv_to_strokes("\n".join(old_lines) + "\n", "old.csv")
+    assert back.shape == (1, len(STROKE_COLUMNS)) and np.array_equal(back, row)

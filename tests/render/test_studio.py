@@ -226,3 +226,18 @@ def test_a_dead_worker_is_named_in_the_window_which_stays_usable(studio):
     assert "stopped" in studio.last_note
     studio.scenes.set_options(tile_factor=2.0)  # the shading still answers
     assert studio.screenshot().shape[:2] == (WINDOW[1], WINDOW[0])
+
+
+@pytest.mark.parametrize("command", ["studio", "preview"])
+def test_ctrl_c_closes_a_window_with_one_line(tmp_path, x_window, command):
+    import signal
+
+    from tamkit.jobs import generate_folder
+
+    generate_folder(TamConfig(size=32), tmp_path / "t")
+    args = {"studio": ["tamkit", "studio", "--size", "32"], "preview": ["tamkit", "preview", str(tmp_path / "t")]}
+    w = x_window([*args[command], "--window-size", "240x200"], tmp_path, f"tamkit {command}")
+    w.proc.send_signal(signal.SIGINT)
+    assert w.proc.wait(timeout=30) == 130
+    lines = [line for line in w.proc.stderr.read().splitlines() if line.startswith(("tamkit", "Traceback", "  File"))]
+    assert lines == ["tamkit: interrupted"]
