@@ -23,4 +23,4 @@ def main() -> None:
         signal.signal(sig, _before_start)
     from tamkit_cli.main import main as run
 
-    run()
+    run(exit_at_once=True)

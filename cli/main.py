@@ -646,8 +646,12 @@ def _fail(message: str, code: int = 2, interrupted: bool = False) -> None:
     sys.exit(code)
 
 
-def main() -> None:
-    """Entry point of the ``tamkit`` console script."""
+def main(exit_at_once: bool = False) -> None:
+    """Entry point of the ``tamkit`` console script.
+
+    ``exit_at_once``: end an interrupted run without the interpreter's shutdown (the console script
+    asks for it; tests calling this in-process do not, or the test run would end with it).
+    """
     for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):  # SIGINT too: click would print a blank line
         signal.signal(sig, _on_signal)
     if not os.environ.get("TAMKIT_DEBUG"):  # a user gets tamkit's one line, not libraries' warnings
@@ -664,12 +668,12 @@ def main() -> None:
     except TamkitError as e:
         _fail(f"error: {describe(str(e))}")
     except (KeyboardInterrupt, click.Abort):
-        _fail("interrupted", 130, interrupted=True)
+        _fail("interrupted", 130, interrupted=exit_at_once)
     except Interrupted as e:
         _fail(
             "interrupted" if e.signum == signal.SIGINT else f"stopped by {signal.Signals(e.signum).name}",
             128 + e.signum,
-            interrupted=True,
+            interrupted=exit_at_once,
         )
     except BrokenPipeError:
         _fail("error: standard output was closed before tamkit finished writing")

@@ -306,3 +306,22 @@ def score(cands, t, image, levels, sums, pyramids, scale_weight):
             acc[i] = a
         out[k] = pairwise_sum(acc, 0, points)
     return out
+
+
+@_jit
+def place(image, index, factor, dy, dx, size, deposit):
+    """Multiply a footprint into ``image`` moved by (``dy``, ``dx``) pixels on the torus (the random
+    baseline, `tamkit.measurement.baseline.RandomPlacement`); with a ``deposit`` map, the ink is
+    first taken back to what it was before the paper's share at the old place and given the
+    share at the new one."""
+    papered = len(deposit) > 0
+    for i in range(len(index)):
+        row = index[i] // size
+        col = index[i] - row * size
+        moved = ((row + dy) % size) * size + (col + dx) % size
+        f = factor[i]
+        if papered:
+            here = deposit[index[i]]
+            ink = (1.0 - np.float64(f)) / max(here, 1e-9) if here > 1e-9 else 0.0
+            f = np.float32(min(max(1.0 - ink * deposit[moved], 0.0), 1.0))
+        image[moved] *= f

@@ -311,10 +311,10 @@ STYLES: dict[str, StrokeStyle] = {
     ),
     "stipple": StrokeStyle(
         name="stipple",
-        width=4.0,
+        width=4.5,
         width_jitter=0.25,
-        length_min=0.008,
-        length_max=0.01,
+        length_min=0.009,
+        length_max=0.011,
         angle_jitter=90.0,
         darkness=0.95,
         darkness_jitter=0.05,

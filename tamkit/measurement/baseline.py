@@ -6,6 +6,8 @@ import numpy as np
 
 from tamkit.names import STROKE_COLUMN
 
+_NO_PAPER = np.zeros(0)
+
 
 class RandomPlacement:
     """Each tone's full-size level redrawn with the same strokes at random places.
@@ -31,14 +33,11 @@ class RandomPlacement:
         """Draw one footprint (flat ``index``, ``factor`` as from `rasterize`) of a tone."""
         while len(self._done) < tone:
             self._done.append(self._image.reshape(self.size, self.size).copy())
+        from tamkit.generate import kernels  # compiled: a stipple set feeds tens of thousands
+
         dy, dx = self._rng.integers(0, self.size, 2).tolist()
-        row, col = np.divmod(index, self.size)
-        moved = ((row + dy) % self.size) * self.size + (col + dx) % self.size
-        if self._deposit is not None:
-            here = self._deposit[index]
-            ink = np.where(here > 1e-9, (1.0 - factor.astype(np.float64)) / np.maximum(here, 1e-9), 0.0)
-            factor = np.clip(1.0 - ink * self._deposit[moved], 0.0, 1.0).astype(np.float32)
-        self._image[moved] *= factor
+        paper = self._deposit if self._deposit is not None else _NO_PAPER
+        kernels.place(self._image, index, factor, dy, dx, self.size, paper)
 
     def images(self) -> list[np.ndarray]:
         """Per tone, the float32 linear reflectance of its randomly placed strokes."""

@@ -24,6 +24,7 @@ from tamkit.io.settings_file import read_toml, to_toml
     ),
 )
 def test_a_config_written_as_toml_reads_back_equal(tmp_path_factory, style, seed, size, params):
+    params["patch_size"] = 0.0 if params["patch_size"] < 0.02 else params["patch_size"]  # 0, or 0.02 up
     cfg = TamConfig(size=size, seed=seed, style=StrokeStyle(name=style, **params), ladder="even")
     path = tmp_path_factory.mktemp("t") / "s.toml"
     path.write_text(to_toml(cfg.to_settings(), header="a header\nof two lines"), encoding="utf-8")
