@@ -399,6 +399,46 @@ def preview(
         say(f"wrote {describe(screenshot)}")
 
 
+@app.command()
+@click.argument("samples", nargs=-1, required=True, type=click.Path(path_type=Path))
+@click.option("--out", "-o", type=click.Path(path_type=Path), required=True, help="Settings file to write (TOML).")
+@click.option("--force", is_flag=True, help="Replace an --out file (or its .png) that tamkit fit did not write.")
+@click.option("--quiet", "-q", is_flag=True, help="Print nothing.")
+def fit(samples: tuple[Path, ...], out: Path, force: bool, quiet: bool) -> None:
+    """Estimate a stroke style from drawn or scanned swatches, as a settings file for 'tamkit generate --config'.
+
+    SAMPLES: PNG or JPEG swatches (grey or RGB, at least 128 px), read against their paper; one,
+    or a drawn set (one per tone: their L* become the ladder). Writes OUT and, beside it, OUT
+    with .png: each sample next to a tone generated like it at the same L* and size.
+    """
+    from tamkit.jobs import fit_files
+
+    rep = fit_files(list(samples), out, force)
+    if quiet:
+        return
+    keys = (
+        "angle",
+        "cross",
+        "angle_jitter",
+        "length_min",
+        "length_max",
+        "width",
+        "width_jitter",
+        "darkness",
+        "darkness_jitter",
+        "patch_size",
+        "patch_turn",
+    )
+    for row in rep.rows:
+        say(f"{row['sample']}: L* {row['L']:.1f}")
+        say(f"  {'statistic':<16}{'sample':>10}{'result':>10}")
+        for k in keys:
+            say(f"  {k:<16}{row['estimates'][k]:>10.3f}{row['result'][k]:>10.3f}")
+        d, f = row["default"], row["fitted"]
+        say(f"  style distance (1 = clearly different): default style {d.total:.2f}, fitted {f.total:.2f}")
+    say(f"wrote {describe(rep.settings)} and {describe(rep.picture)}")
+
+
 @app.command(
     epilog="Keys in the window (sliders on the left):\n\n\b\n"
     + "\n".join(f"  {k:>10}  {v}" for k, v in (*PREVIEW_KEYS[:-2], *STUDIO_KEYS, *PREVIEW_KEYS[-2:]))

@@ -242,56 +242,6 @@ def studio_window_shot() -> None:
             xvfb.terminate()
 
 
-def default_tone_at(L: float, size: int) -> np.ndarray:
-    """The default style's tone at lightness ``L``: the reference ladder with its nearest tone
-    moved to ``L`` (the others kept, still darkening), default directions; linear luminance."""
-    from tamkit.colour import srgb_to_linear
-    from tamkit.generate.builder import build_tam
-    from tamkit.generate.ladders import LADDERS
-
-    ladder = list(LADDERS["reference"].values(6))
-    k = int(np.argmin([abs(v - L) for v in ladder]))
-    ladder[k] = L
-    for j in range(k + 1, 6):
-        ladder[j] = min(ladder[j], ladder[j - 1] - 0.5)
-    for j in range(k - 1, -1, -1):
-        ladder[j] = max(ladder[j], min(99.9, ladder[j + 1] + 0.5))
-    tam = build_tam(TamConfig(size=size, ladder=ladder))
-    return srgb_to_linear(tam.tones[k].levels[0].image / 255.0)
-
-
-def style_table() -> None:
-    """docs/styles.md's table: the style distance of the default style from every drawn sample."""
-    from tamkit.measurement.samples import read_sample
-    from tamkit.measurement.style import style_distance, style_stats
-
-    shared = REFERENCE.parent
-    paths = sorted((shared / "jot-lib-hatching").glob("*.png")) + sorted(REFERENCE.glob("hatch_*.*"))
-    if not paths:
-        print(f"no samples in {shared}: skipping the table in docs/styles.md", file=sys.stderr)
-        return
-    rows = [
-        "| sample | L* | default: total | histogram | orientation | width | correlation | spectrum |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|",
-    ]
-    for path in paths:
-        sample = read_sample(path)
-        d = style_distance(
-            style_stats(sample.luminance), style_stats(default_tone_at(sample.L, sample.luminance.shape[0]))
-        )
-        c = d.components
-        rows.append(
-            f"| {path.parent.name}/{path.name} | {sample.L:.1f} | **{d.total:.2f}** | {c['histogram']:.2f} | "
-            f"{c['orientation']:.2f} | {c['width']:.2f} | {c['correlation']:.2f} | {c['spectrum']:.2f} |"
-        )
-    doc = DOCS / "styles.md"
-    text = doc.read_text()
-    start, end = "<!-- distance table: docs/make_figures.py -->", "<!-- end of table -->"
-    head, rest = text.split(start)
-    _, tail = rest.split(end)
-    doc.write_text(head + start + "\n" + "\n".join(rows) + "\n" + end + tail)
-
-
 def style_figures() -> None:
     """Per built-in style: its six tones at native resolution (128 px crops of 512² level 0) and
     the set on the torus, as docs/images/style_NAME.png."""
@@ -311,6 +261,49 @@ def style_figures() -> None:
         mesh = render_preview(tam, "torus", PreviewOptions(tile_factor=2.0), (256, 256))
         row = np.hstack([np.repeat(strip[..., None], 3, axis=2), np.full((256, 12, 3), 255, np.uint8), mesh])
         write_rgb(IMAGES / f"style_{name}.png", row)
+
+
+def style_table() -> None:
+    """docs/styles.md's table: the style distance of the default style and of the style `tamkit fit`
+    estimates from each drawn sample, from that sample."""
+    from tamkit.measurement.fit import fit_samples, tone_like
+    from tamkit.measurement.samples import read_sample
+    from tamkit.measurement.style import style_distance, style_stats
+
+    shared = REFERENCE.parent
+    paths = sorted((shared / "jot-lib-hatching").glob("*.png")) + sorted(REFERENCE.glob("hatch_*.*"))
+    if not paths:
+        print(f"no samples in {shared}: skipping the table in docs/styles.md", file=sys.stderr)
+        return
+    names = ("histogram", "orientation", "width", "correlation", "spectrum")
+    rows = [
+        "| sample | L* | default | fitted | default / fitted | " + " | ".join(names) + " |",
+        "|---|---:|---:|---:|---:|" + "---:|" * len(names),
+    ]
+    for path in paths:
+        sample = read_sample(path)
+        fit = fit_samples([sample])
+        fitted, crop = tone_like(sample, fit.style, fit.angle, fit.cross)
+        default, _ = tone_like(sample)
+        target = style_stats(crop)
+        d, f = style_distance(target, style_stats(default)), style_distance(target, style_stats(fitted))
+        parts = " | ".join(f"{d.components[k]:.2f} → {f.components[k]:.2f}" for k in names)
+        rows.append(
+            f"| {path.parent.name}/{path.name} | {sample.L:.1f} | {d.total:.2f} | **{f.total:.2f}** | "
+            f"{d.total / max(f.total, 1e-9):.2f}× | {parts} |"
+        )
+        if path.parent.name == "jot-lib-hatching":
+            gap = np.full((crop.shape[0], 8), 255, np.uint8)
+            from tamkit.colour import linear_to_code
+
+            pic = np.hstack([linear_to_code(crop).astype(np.uint8), gap, linear_to_code(fitted).astype(np.uint8)])
+            write_png(IMAGES / f"fit_{path.stem}.png", pic)
+    doc = DOCS / "styles.md"
+    text = doc.read_text()
+    start, end = "<!-- distance table: docs/make_figures.py -->", "<!-- end of table -->"
+    head, rest = text.split(start)
+    _, tail = rest.split(end)
+    doc.write_text(head + start + "\n" + "\n".join(rows) + "\n" + end + tail)
 
 
 def write_rgb(path: Path, rgb: np.ndarray) -> None:

@@ -10,7 +10,7 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from tamkit.errors import InputError
 from tamkit.export.exporter import EXPORT_FOLDER, export_files, write_export
@@ -19,7 +19,7 @@ from tamkit.io import limits
 from tamkit.io.files import describe
 from tamkit.io.jsonfile import read_json
 from tamkit.io.manifest import REPORT_FILES, TAM_SET
-from tamkit.io.safety import FolderKind, check_output_folder, output_folder, write_file, write_files
+from tamkit.io.safety import FolderKind, check_output_file, check_output_folder, output_folder, write_file, write_files
 from tamkit.measurement.baseline import RandomPlacement
 from tamkit.measurement.report import Report, measure
 from tamkit.measurement.report_page import report_files
@@ -192,3 +192,90 @@ def export_folder(
         "levels": LEVELS_MADE if made else "the set's own",
     }
     return ExportResult(write_export(tam, out, formats, source, force, tuple(paths)), made)
+
+
+@dataclass
+class FitReport:
+    """What `fit_files` made: the fit, and per sample the estimates of the sample and of the tone
+    generated like it, and the style distance of the default style and of the fitted one."""
+
+    fit: Any
+    rows: list[dict[str, Any]]
+    settings: Path
+    picture: Path
+
+
+FIT_HEADER = "tamkit fit"
+
+
+def _is_fit_file(path: Path) -> bool:
+    try:
+        return path.read_text(encoding="utf-8", errors="replace").startswith(f"# {FIT_HEADER}")
+    except OSError:
+        return False
+
+
+def _is_fit_picture(path: Path) -> bool:
+    from tamkit.io.images import png_text
+
+    try:
+        return png_text(Path(path).read_bytes()[: 1 << 16]).get("Software", "").startswith(FIT_HEADER)
+    except OSError:
+        return False
+
+
+def fit_files(paths: list[Path], out: Path, force: bool = False) -> FitReport:
+    """`tamkit fit`: estimate a style from sample images and write it as a settings file, with a
+    picture beside it (each sample next to a tone generated like it at the same L* and size).
+
+    Raises
+    ------
+    TamkitError
+        An unreadable, tiny, blank or solid sample, one without strokes, or an output that must
+        not be written; nothing is written then.
+    """
+    import numpy as np
+
+    from tamkit.colour import linear_to_code
+    from tamkit.io.images import encode_png
+    from tamkit.io.settings_file import to_toml
+    from tamkit.measurement.fit import estimate, fit_samples, tone_like
+    from tamkit.measurement.samples import Sample, read_sample
+    from tamkit.measurement.style import style_distance, style_stats
+
+    out = Path(out)
+    picture = out.with_suffix(".png")
+    check_output_file(out, force, _is_fit_file, paths)
+    check_output_file(picture, force, _is_fit_picture, paths)
+    samples = [read_sample(p) for p in paths]
+    fit = fit_samples(samples)
+    rows, pictures = [], []
+    for sample, est in zip(samples, fit.estimates, strict=True):
+        fitted, crop = tone_like(sample, fit.style, fit.angle, fit.cross)
+        default, _ = tone_like(sample)
+        target = style_stats(crop)
+        result = Sample(sample.name, fitted, (1.0, 1.0, 1.0), sample.L)
+        rows.append(
+            {
+                "sample": sample.name,
+                "L": sample.L,
+                "estimates": est,
+                "result": estimate(result),
+                "default": style_distance(target, style_stats(default)),
+                "fitted": style_distance(target, style_stats(fitted)),
+            }
+        )
+        gap = np.full((crop.shape[0], 8), 255, np.uint8)
+        pictures.append(
+            np.hstack([linear_to_code(crop).astype(np.uint8), gap, linear_to_code(fitted).astype(np.uint8)])
+        )
+    width = max(p.shape[1] for p in pictures)
+    sheet = np.vstack([np.pad(p, ((0, 8), (0, width - p.shape[1])), constant_values=255) for p in pictures])
+    text = to_toml(
+        fit.settings(),
+        header=f"{FIT_HEADER}: a style estimated from {', '.join(describe(p) for p in paths)}\n"
+        f"use: tamkit generate --config {out.name} --out DIR  (--ladder and --tones may be given too)",
+    )
+    write_file(out, text.encode("utf-8"), force, _is_fit_file, paths)
+    write_file(picture, encode_png(sheet, {"Software": FIT_HEADER}), force, _is_fit_picture, paths)
+    return FitReport(fit, rows, out, picture)

@@ -172,12 +172,14 @@ def score_axis(config: TamConfig) -> np.ndarray:
 
 
 def _land(
-    stroke: np.ndarray, levels: _Levels, m: int, gap: float, deposit: np.ndarray | None
+    stroke: np.ndarray, levels: _Levels, m: int, gap: float, deposit: np.ndarray | None, tol: float = 0.0
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Shorten a stroke so that the luminance it removes at level ``m`` equals ``gap``.
 
-    Returns the shortened stroke and its rasterization. Secant steps on the length; the removed
-    luminance grows monotonically with length, so this converges in a few steps.
+    Returns the shortened stroke and its rasterization. Secant steps on the length, which keep the
+    target bracketed; the removed luminance grows with length, so this converges in a few steps.
+    Where it grows unevenly (a strong wobble or blob) and the eight steps leave the stroke more
+    than ``tol / 2`` off, bisection of the bracket goes on (up to 40 more steps).
     """
     full = stroke[_COL["length"]]
 
@@ -202,6 +204,17 @@ def _land(
             hi, d_hi = length, d
         else:
             lo, d_lo = length, d
+    for _ in range(40 if best[0] > 0.5 * tol else 0):
+        length = 0.5 * (lo + hi)
+        d, s, idx, fac = removed(length)
+        if abs(d - gap) < best[0]:
+            best = (abs(d - gap), s, idx, fac)
+        if best[0] <= 0.5 * tol or hi - lo < 1e-9:
+            break
+        if d > gap:
+            hi = length
+        else:
+            lo = length
     return best[1], best[2], best[3]
 
 
@@ -282,7 +295,10 @@ class _Builder:
                 gap = levels.mean(m) - target
                 last = levels.gain(m, idx, fac) > gap
                 if last:
-                    best, idx, fac = _land(best, levels, m, gap, self.deposit[m])
+                    best, idx, fac = _land(best, levels, m, gap, self.deposit[m], tol)
+                    # a stroke whose ink does not grow steadily with its length (a wobble, a blob)
+                    # may not land: then it is one more stroke, and the level goes on
+                    last = gap - levels.gain(m, idx, fac) <= tol
                 accepted += 1
                 if accepted > max_strokes:
                     raise ToneUnreachableError(

@@ -38,6 +38,8 @@ CONFIG_KEYS = (
     "candidates",
     "goodness_scales",
     "min_stroke_size",
+    "angle",
+    "cross",
     "stroke",
 )
 
@@ -100,6 +102,10 @@ class TamConfig:
     min_stroke_size : int, optional
         Smallest level that receives strokes, a power of two ≤ ``size``; smaller levels are area
         averages in linear light. Default: 16, or ``size`` when smaller.
+    angle, cross : float
+        The default direction schedule's hatching direction and the crossing family's turn from
+        it, degrees (`default_directions`; ignored when ``directions`` is given). `tamkit fit`
+        sets them from a sample's stroke families.
 
     Raises
     ------
@@ -128,6 +134,8 @@ class TamConfig:
     candidates: int | Sequence[int] = (48, 16)
     goodness_scales: int = 4
     min_stroke_size: int | None = None
+    angle: float = 0.0
+    cross: float = 90.0
     _given: dict[str, Any] = field(init=False, repr=False, compare=False)
     _ladder_name: str = field(init=False, repr=False, compare=False)
 
@@ -173,6 +181,8 @@ class TamConfig:
             "candidates": list(self.candidates),  # type: ignore[arg-type]
             "goodness_scales": self.goodness_scales,
             "min_stroke_size": self.min_stroke_size,
+            "angle": self.angle,
+            "cross": self.cross,
         }
 
     def to_settings(self) -> dict[str, Any]:
@@ -198,6 +208,8 @@ class TamConfig:
             "candidates": list(self.candidates),  # type: ignore[arg-type]
             "goodness_scales": self.goodness_scales,
             "min_stroke_size": self.min_stroke_size,
+            "angle": self.angle,
+            "cross": self.cross,
         }
 
     @classmethod
@@ -256,7 +268,9 @@ def _resolve(given: dict[str, Any]) -> dict[str, Any]:
         style = style_named(style)
     elif not isinstance(style, StrokeStyle):
         raise SettingError("style", f"expected a StrokeStyle or a style name, got {_checks.short(style)}")
-    directions = _directions(given["directions"], tones)
+    angle = _checks.number("angle", given["angle"], *ANGLE_RANGE)
+    cross = _checks.number("cross", given["cross"], *ANGLE_RANGE)
+    directions = _directions(given["directions"], tones, angle, cross)
     candidates = _candidates(given["candidates"])
     scales = _checks.integer("goodness_scales", given["goodness_scales"], 0, 4)
     min_stroke = given["min_stroke_size"]
@@ -274,6 +288,8 @@ def _resolve(given: dict[str, Any]) -> dict[str, Any]:
         "candidates": candidates,
         "goodness_scales": scales,
         "min_stroke_size": min_stroke,
+        "angle": angle,
+        "cross": cross,
     }
 
 
@@ -299,9 +315,9 @@ def _ladder(raw: Any) -> tuple[str, tuple[float, ...] | None]:
     return "custom", tuple(values)
 
 
-def _directions(raw: Any, tones: int) -> tuple[tuple[float, ...], ...]:
+def _directions(raw: Any, tones: int, angle: float = 0.0, cross: float = 90.0) -> tuple[tuple[float, ...], ...]:
     if raw is None:
-        return default_directions(tones)
+        return default_directions(tones, angle, cross)
     if not isinstance(raw, Sequence) or isinstance(raw, str | bytes) or len(raw) != tones:
         raise SettingError("directions", f"expected a list of {tones} lists of angles (one per tone)")
     out = []

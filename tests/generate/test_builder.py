@@ -191,3 +191,19 @@ def test_the_work_counter_stops_a_build_that_runs_long(monkeypatch):
     monkeypatch.setattr(builder, "MAX_WORK", 50)
     with pytest.raises(WorkLimitError, match="more than 50 units"):
         build_tam(TamConfig(size=16))
+
+
+def test_a_stroke_that_cannot_land_on_the_target_is_one_more_stroke():
+    """Found by hypothesis: a blob and a strong wobble make a stroke's ink grow unevenly with its
+    length, so shortening it may miss the target; the level then goes on instead of stopping off it."""
+    from tamkit.colour import measure_tone
+    from tamkit.generate.styles import StrokeStyle
+
+    style = StrokeStyle(width=3.0, width_jitter=0.0, length_min=0.5, length_max=1.0, angle_jitter=0.0, darkness=0.75,
+                        darkness_jitter=0.0, curvature=0.0, waviness=0.0, wave_cycles=0.0, taper_start=0.0,
+                        taper_end=0.0, tip=1.0, pressure=1.0, blob=1.0, width_wobble=0.75)  # fmt: skip
+    cfg = TamConfig(size=128, seed=0, style=style)
+    tam = build_tam(cfg)
+    for k, tone in enumerate(tam.tones):
+        for j, lv in enumerate(tone.levels):
+            assert abs(measure_tone(lv.image).L - cfg.ladder[k]) <= 0.5, (k, j)

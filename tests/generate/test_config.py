@@ -129,6 +129,6 @@ def test_to_dict_is_plain_data():
     d = TamConfig(size=16, ladder=[90, 50]).to_dict()
     assert list(d) == [
         "size", "tones", "seed", "ladder", "ladder_name", "style", "directions", "candidates", "goodness_scales",
-        "min_stroke_size",
+        "min_stroke_size", "angle", "cross",
     ]  # fmt: skip
     assert d["ladder"] == [90.0, 50.0] and d["style"]["name"] == "pencil" and d["candidates"] == [48, 16]

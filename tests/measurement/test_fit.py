@@ -1,0 +1,100 @@
+"""`tamkit fit`: estimates recover the style a tone was drawn with; fits are closer to drawn samples
+than the default style; bad samples are one line, exit 2, nothing written."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tamkit.colour import srgb_to_linear
+from tamkit.generate.builder import build_tam
+from tamkit.generate.config import TamConfig
+from tamkit.generate.styles import STYLES, StrokeStyle
+from tamkit.io.images import write_png
+from tamkit.io.settings_file import read_toml
+from tamkit.measurement.fit import estimate, fit_samples
+from tamkit.measurement.samples import Sample, read_sample
+
+SHARED = Path(__file__).resolve().parents[3] / "shared" / "reference" / "jot-lib-hatching"
+
+
+def drawn(style, angle=0.0, tone=2, size=256) -> Sample:
+    tam = build_tam(TamConfig(size=size, style=style, angle=angle, seed=4))
+    lum = srgb_to_linear(tam.tones[tone].levels[0].image / 255.0)
+    return Sample("drawn", lum, (1.0, 1.0, 1.0), tam.tones[tone].target_L)
+
+
+def test_the_estimate_recovers_a_known_style():
+    style = StrokeStyle(width=3.0, length_min=0.2, length_max=0.4, darkness=0.9, angle_jitter=2.0)
+    e = estimate(drawn(style, angle=30.0))
+    assert abs((e["angle"] - 30.0 + 90) % 180 - 90) < 4
+    assert 2.0 < e["width"] < 4.5
+    assert abs(e["darkness"] - 0.9) < 0.12
+    assert 0.1 < e["length_max"] < 0.8 and e["length_min"] < e["length_max"]
+    assert e["patch_size"] == 0.0
+
+
+@pytest.mark.skipif(not SHARED.is_dir(), reason="the hand-drawn samples are in ../shared")
+def test_patches_are_found_where_the_strokes_are_drawn_in_patches():
+    # jot-lib's sloppy swatches are drawn in patches, its hatch swatches and tamkit's ink are not
+    for name in ("sloppy1.png", "sloppy2.png"):
+        assert estimate(read_sample(SHARED / name))["patch_size"] > 0, name
+    for name in ("hatch4.png", "hatch5.png"):
+        assert estimate(read_sample(SHARED / name))["patch_size"] == 0, name
+    assert estimate(drawn(STYLES["ink"], tone=2))["patch_size"] == 0
+
+
+@pytest.mark.skipif(not SHARED.is_dir(), reason="the hand-drawn samples are in ../shared")
+@pytest.mark.parametrize("name", ["hatch4.png", "hatch5.png", "sloppy1.png", "sloppy2.png"])
+def test_a_fit_is_at_least_twice_as_close_to_a_drawn_sample_as_the_default(name):
+    from tamkit.measurement.fit import tone_like
+    from tamkit.measurement.style import style_distance, style_stats
+
+    sample = read_sample(SHARED / name)
+    fit = fit_samples([sample])
+    fitted, crop = tone_like(sample, fit.style, fit.angle, fit.cross)
+    default, _ = tone_like(sample)
+    target = style_stats(crop)
+    assert 2 * style_distance(target, style_stats(fitted)).total <= style_distance(target, style_stats(default)).total
+
+
+def test_the_settings_file_generates_with_any_ladder_and_tones(run_cli, tmp_path):
+    src = tmp_path / "s.png"
+    s = drawn(STYLES["ink-pen"], angle=20.0)
+    write_png(src, np.round(s.code).astype(np.uint8))
+    out = tmp_path / "style.toml"
+    r = run_cli("fit", src, "--out", out)
+    assert r.code == 0, r.err
+    assert "style distance" in r.out and (tmp_path / "style.png").exists()
+    values = read_toml(out)
+    assert abs((values["angle"] - 20 + 90) % 180 - 90) < 5
+    for extra in ([], ["--tones", "8", "--ladder", "even"], ["--ladder", "95,80,60,40"]):
+        g = run_cli("generate", "--config", out, "--out", tmp_path / f"g{len(extra)}", "--size", "32", "-q", *extra)
+        assert g.code == 0, g.err
+    assert run_cli("fit", src, "--out", out).code == 0  # its own files are replaced
+    (tmp_path / "mine.toml").write_text("mine")
+    assert run_cli("fit", src, "--out", tmp_path / "mine.toml").code == 2
+    assert (tmp_path / "mine.toml").read_text() == "mine"
+
+
+@pytest.mark.parametrize(
+    "image, words",
+    [
+        (np.full((200, 200), 255, np.uint8), "blank"),
+        (np.full((200, 200), 90, np.uint8), "blank"),
+        (np.full((60, 60), 0, np.uint8), "at least 128"),
+        (np.pad(np.zeros((3, 3), np.uint8), 98, constant_values=255), "no strokes"),  # one speck
+    ],
+)
+def test_bad_samples_are_one_line_exit_2_and_nothing_written(run_cli, tmp_path, image, words):
+    src = tmp_path / "bad.png"
+    write_png(src, image)
+    r = run_cli("fit", src, "--out", tmp_path / "o.toml")
+    assert r.code == 2 and words in r.err and r.err.count("\n") == 1
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.png"]
+
+
+def test_an_unreadable_sample_is_one_line(run_cli, tmp_path):
+    (tmp_path / "x.jpg").write_bytes(b"\xff\xd8 not a jpeg")
+    r = run_cli("fit", tmp_path / "x.jpg", "--out", tmp_path / "o.toml")
+    assert r.code == 2 and r.err.count("\n") == 1 and not (tmp_path / "o.toml").exists()
