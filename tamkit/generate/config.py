@@ -186,8 +186,9 @@ class TamConfig:
         }
 
     def to_settings(self) -> dict[str, Any]:
-        """The config as the keys of a settings file, every value explicit (`from_dict` reads it back
-        to an equal config): the style's name, and all its parameters in ``stroke``.
+        """The config as the keys of a settings file (`from_dict` reads it back to an equal config):
+        `to_dict` with the style's name and all its parameters in ``stroke``, and the directions
+        only when they are not the default schedule's for ``angle`` and ``cross``.
 
         Examples
         --------
@@ -195,22 +196,13 @@ class TamConfig:
         >>> TamConfig.from_dict(cfg.to_settings()) == cfg
         True
         """
-        stroke = self.style.to_dict()  # type: ignore[union-attr]
+        values = self.to_dict()
+        del values["ladder_name"]
+        stroke = values.pop("style")
         name = stroke.pop("name")
-        return {
-            "size": self.size,
-            "tones": self.tones,
-            "seed": self.seed,
-            "ladder": list(self.ladder),
-            "style": name if name in STYLES else "pencil",
-            "stroke": stroke,
-            "directions": [list(x) for x in self.directions],  # type: ignore[union-attr]
-            "candidates": list(self.candidates),  # type: ignore[arg-type]
-            "goodness_scales": self.goodness_scales,
-            "min_stroke_size": self.min_stroke_size,
-            "angle": self.angle,
-            "cross": self.cross,
-        }
+        if self.directions == default_directions(self.tones, self.angle, self.cross):  # type: ignore[arg-type]
+            del values["directions"]  # the schedule angle and cross give: the file then takes any --tones
+        return {**values, "style": name if name in STYLES else "pencil", "stroke": stroke}
 
     @classmethod
     def from_dict(cls, values: Mapping[str, Any]) -> TamConfig:

@@ -51,3 +51,11 @@ def test_a_bad_file_is_one_input_error(tmp_path):
     p.write_text("size = = 3\n")
     with pytest.raises(InputError, match="not valid TOML"):
         read_toml(p)
+
+
+def test_default_directions_are_left_out_so_the_file_takes_other_tone_counts():
+    plain = TamConfig(size=32, angle=30.0).to_settings()
+    assert "directions" not in plain
+    assert TamConfig.from_dict({**plain, "tones": 8, "ladder": "even"}).directions[0] == (30.0,)
+    custom = TamConfig(size=32, tones=2, ladder="even", directions=[[10.0], [20.0]]).to_settings()
+    assert custom["directions"] == [[10.0], [20.0]]
