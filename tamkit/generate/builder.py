@@ -73,10 +73,13 @@ def stroke_estimate(config: TamConfig) -> float:
     exp(-c d), so reaching luminance Y takes c = ln(1/Y) / d of the area; a stroke covers its
     width times its length in pixels.
     """
-    n, style = config.size, config.style
+    n = config.size
     y = float(lightness_to_luminance(min(config.ladder)))
-    length_px = 0.5 * (style.length_min + style.length_max) * n
-    return n * n * math.log(1.0 / max(y, 1e-6)) / (style.darkness * style.width * max(length_px, 1.0))
+    # per-tone styles: the one whose strokes lay the least ink each
+    ink = min(
+        s.darkness * s.width * max(0.5 * (s.length_min + s.length_max) * n, 1.0) for s in config.tone_style_list()
+    )
+    return n * n * math.log(1.0 / max(y, 1e-6)) / ink
 
 
 def work_estimate(config: TamConfig) -> float:
@@ -86,10 +89,11 @@ def work_estimate(config: TamConfig) -> float:
 
 
 def _too_much_work(config: TamConfig, strokes: float) -> WorkLimitError:
+    style = config.tone_style(config.tones - 1)  # type: ignore[operator]
     return WorkLimitError(
         f"these settings need more than {MAX_WORK:,} units of work (about {strokes:,.0f} strokes at "
-        f"{config.size}px with strokes {config.style.width:g} px wide and {config.style.length_min:g}-"
-        f"{config.style.length_max:g} of the width long): use a smaller size, wider or longer strokes, "
+        f"{config.size}px with strokes {style.width:g} px wide and {style.length_min:g}-"
+        f"{style.length_max:g} of the width long): use a smaller size, wider or longer strokes, "
         "darker ink or fewer candidates"
     )
 
@@ -167,7 +171,7 @@ _axis = np.linspace(-1.0, 1.0, _SAMPLES)
 def score_axis(config: TamConfig) -> np.ndarray:
     """The points a style's candidates are scored at: `_SAMPLES` of them, or one per pixel (at
     least 2) for strokes shorter than that at full size (dots and dashes)."""
-    longest = config.style.length_max * config.size
+    longest = max(s.length_max for s in config.tone_style_list()) * config.size
     return _axis if longest >= _SAMPLES else np.linspace(-1.0, 1.0, max(2, math.ceil(longest) + 1))
 
 
@@ -269,23 +273,20 @@ class _Builder:
     def fill_level(self, tone: int, m: int, levels: _Levels, target: float, tol: float) -> None:
         """Add strokes at level ``m`` (drawn into it and every finer level) until it reaches ``target``."""
         cfg = self.config
+        style = cfg.tone_style(tone)
         size = levels.sizes[m]
-        patches = (
-            [patch_layout(cfg.seed, d, cfg.style) for d in cfg.directions[tone]] if cfg.style.patch_size > 0 else None
-        )
+        patches = [patch_layout(cfg.seed, d, style) for d in cfg.directions[tone]] if style.patch_size > 0 else None
         count = candidate_count(cfg, tone)
         # more strokes than would cover the level _MAX_LAYERS times over: the ink can't get there
-        max_strokes = int(np.ceil(_MAX_LAYERS * size / (cfg.style.width * cfg.style.length_min)))
+        max_strokes = int(np.ceil(_MAX_LAYERS * size / (style.width * style.length_min)))
         accepted = 0
-        batch = int(cfg.style.batch)
+        batch = int(style.batch)
         while levels.mean(m) - target > tol:
             self.work += batch * (1 + count * (m + 1) / 256)
             if self.work > MAX_WORK:
                 raise _too_much_work(cfg, len(self.strokes))
             # several strokes a round: half the candidates per stroke, as they are scored together
-            cand = sample_strokes(
-                self.rng, cfg.style, list(cfg.directions[tone]), max(count, count * batch // 2), patches
-            )
+            cand = sample_strokes(self.rng, style, list(cfg.directions[tone]), max(count, count * batch // 2), patches)
             scores = levels.score(cand, m, self.axis)
             # the best of the round, or its best `batch` (small strokes: a round per stroke is slow)
             chosen = [int(np.argmax(scores))] if batch == 1 else np.argsort(-scores, kind="stable")[:batch].tolist()

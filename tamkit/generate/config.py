@@ -40,18 +40,27 @@ CONFIG_KEYS = (
     "min_stroke_size",
     "angle",
     "cross",
+    "layer_from",
     "stroke",
+    "tone_stroke",
 )
 
+#: Stroke parameters of the paper, the same under every tone: a ``[[tone_stroke]]`` can't change them.
+PAPER_PARAMETERS = ("grain", "grain_scale")
 
-def default_directions(tones: int, angle: float = 0.0, cross: float = 90.0) -> tuple[tuple[float, ...], ...]:
+
+def default_directions(
+    tones: int, angle: float = 0.0, cross: float = 90.0, starts: Sequence[int] | None = None
+) -> tuple[tuple[float, ...], ...]:
     """Direction schedule: the lighter half hatches at ``angle``, the darker half adds ``angle + cross``,
     and the darkest tones add diagonal layers: ``angle + cross / 2`` from the darkest sixth (at
     least the darkest tone, from 4 tones on), ``angle − cross / 2`` from the darkest twelfth (from
     12 tones on).
 
     The first tone of each new layer draws only that layer's strokes, so it reads at once; later
-    tones draw from every layer so far.
+    tones draw from every layer so far. ``starts`` gives the first tone of the second, third, …
+    layers instead (`layer_starts`: from a config's ``layer_from``); a start of ``tones`` or more
+    never opens its layer.
 
     Examples
     --------
@@ -59,19 +68,55 @@ def default_directions(tones: int, angle: float = 0.0, cross: float = 90.0) -> t
     ((0.0,), (0.0,), (90.0,), (45.0,))
     >>> default_directions(6)[3:]
     ((90.0,), (0.0, 90.0), (45.0,))
+    >>> default_directions(6, starts=[4, 6])        # crossing from tone 4, no diagonal
+    ((0.0,), (0.0,), (0.0,), (0.0,), (90.0,), (0.0, 90.0))
     """
     layers = [angle, angle + cross, angle + cross / 2, angle - cross / 2]
-    starts = [0, (tones + 1) // 2]
-    if tones >= 4:
-        starts.append(tones - max(1, tones // 6))
-    if tones >= 12:
-        starts.append(tones - max(1, tones // 12))
+    if starts is None:
+        starts = default_layer_starts(tones)
+    starts = [0, *(s for s in starts[: len(layers) - 1] if s < tones)]
     out = []
     for k in range(tones):
         opened = [i for i, start in enumerate(starts) if start <= k]
         newest = opened[-1]
         out.append((layers[newest],) if starts[newest] == k and newest > 0 else tuple(layers[i] for i in opened))
     return tuple(out)
+
+
+def default_layer_starts(tones: int) -> list[int]:
+    """The first tone of the default schedule's second, third, … layers (`default_directions`)."""
+    starts = [(tones + 1) // 2]
+    if tones >= 4:
+        starts.append(tones - max(1, tones // 6))
+    if tones >= 12:
+        starts.append(tones - max(1, tones // 12))
+    return starts
+
+
+def layer_starts(ladder: Sequence[float], layer_from: Sequence[float]) -> list[int]:
+    """The first tone of each layer after the first, for a ladder: layer ``i + 2`` starts at the
+    first tone whose L* is at most ``layer_from[i]`` (`tones` if none is). Layers not named keep
+    their default start, but each starts at least one tone after the one before it.
+
+    Examples
+    --------
+    >>> layer_starts([93, 83, 72, 60, 44, 24], [44.3, 23.0])   # no tone as dark as 23: never
+    [4, 6]
+    >>> layer_starts([93, 83, 72, 60, 44, 24], [85.0])    # the diagonal layer: the default's tone 5
+    [1, 5]
+    """
+    tones = len(ladder)
+    default = default_layer_starts(tones)
+    starts: list[int] = []
+    for i in range(max(len(layer_from), len(default))):
+        if i < len(layer_from):
+            start = next((k for k, v in enumerate(ladder) if v <= layer_from[i]), tones)
+        else:
+            start = default[i] if i < len(default) else tones
+        if starts:
+            start = max(start, starts[-1] + 1)
+        starts.append(min(max(start, 1), tones))
+    return starts
 
 
 @dataclass(frozen=True)
@@ -106,6 +151,16 @@ class TamConfig:
         The default direction schedule's hatching direction and the crossing family's turn from
         it, degrees (`default_directions`; ignored when ``directions`` is given). `tamkit fit`
         sets them from a sample's stroke families.
+    layer_from : sequence of float, optional
+        L* at which the schedule's second, third, … layers start (`layer_starts`; ignored when
+        ``directions`` is given). Default: the default schedule's starts. `tamkit fit` sets it
+        from the tones at which a drawn set shows its crossing families.
+    tone_strokes : sequence of mappings, optional
+        Per-tone stroke parameters (a config file's ``[[tone_stroke]]`` tables): each an ``L``
+        (L*) and parameters that change ``style`` for the tones it is nearest to in L*; a tone
+        nearest to none of them (there are none) draws with ``style``. The paper
+        (`PAPER_PARAMETERS`) is ``style``'s under every tone. Stored as ``(L, StrokeStyle)`` pairs,
+        lightest first; `tone_style` picks a tone's.
 
     Raises
     ------
@@ -136,6 +191,8 @@ class TamConfig:
     min_stroke_size: int | None = None
     angle: float = 0.0
     cross: float = 90.0
+    layer_from: Sequence[float] | None = None
+    tone_strokes: Sequence[Any] | None = None
     _given: dict[str, Any] = field(init=False, repr=False, compare=False)
     _ladder_name: str = field(init=False, repr=False, compare=False)
 
@@ -162,6 +219,26 @@ class TamConfig:
         """Width of a level (level 0 is full size)."""
         return self.size >> level
 
+    def tone_style(self, tone: int) -> StrokeStyle:
+        """The style a tone's new strokes are drawn with: the ``tone_strokes`` entry nearest to its
+        L* (the lighter one on a tie), else ``style``.
+
+        Examples
+        --------
+        >>> cfg = TamConfig(size=64, ladder=[90, 60, 30], tone_strokes=[{"L": 85, "width": 3}, {"L": 40, "width": 1}])
+        >>> [cfg.tone_style(k).width for k in range(3)]
+        [3.0, 1.0, 1.0]
+        """
+        entries = self.tone_strokes
+        if not entries:
+            return self.style  # type: ignore[return-value]
+        L = self.ladder[tone]  # type: ignore[index]
+        return min(entries, key=lambda e: (abs(e[0] - L), -e[0]))[1]  # type: ignore[no-any-return]
+
+    def tone_style_list(self) -> list[StrokeStyle]:
+        """`tone_style` of every tone."""
+        return [self.tone_style(k) for k in range(self.tones)]  # type: ignore[arg-type]
+
     def replace(self, **changes: Any) -> TamConfig:
         """A new config with some fields changed; fields left to their defaults are derived again."""
         return TamConfig(**{**self._given, **changes})
@@ -183,6 +260,8 @@ class TamConfig:
             "min_stroke_size": self.min_stroke_size,
             "angle": self.angle,
             "cross": self.cross,
+            "layer_from": None if self.layer_from is None else list(self.layer_from),
+            "tone_stroke": _tone_stroke_tables(self.style, self.tone_strokes),  # type: ignore[arg-type]
         }
 
     def to_settings(self) -> dict[str, Any]:
@@ -200,8 +279,11 @@ class TamConfig:
         del values["ladder_name"]
         stroke = values.pop("style")
         name = stroke.pop("name")
-        if self.directions == default_directions(self.tones, self.angle, self.cross):  # type: ignore[arg-type]
+        if self.directions == _schedule(self.ladder, self.angle, self.cross, self.layer_from):  # type: ignore[arg-type]
             del values["directions"]  # the schedule angle and cross give: the file then takes any --tones
+        for key in ("layer_from", "tone_stroke"):
+            if not values[key]:
+                del values[key]  # TOML has no null
         return {**values, "style": name if name in STYLES else "pencil", "stroke": stroke}
 
     @classmethod
@@ -220,7 +302,9 @@ class TamConfig:
         for key in values:
             if key not in CONFIG_KEYS:
                 raise SettingError(str(key), f"unknown config key (known: {', '.join(sorted(CONFIG_KEYS))})")
-        kwargs = {k: v for k, v in values.items() if k not in ("style", "stroke")}
+        kwargs = {k: v for k, v in values.items() if k not in ("style", "stroke", "tone_stroke")}
+        if values.get("tone_stroke") is not None:
+            kwargs["tone_strokes"] = values["tone_stroke"]
         stroke = values.get("stroke", {})
         if not isinstance(stroke, Mapping):
             raise SettingError("stroke", "expected a table of stroke parameters")
@@ -262,7 +346,17 @@ def _resolve(given: dict[str, Any]) -> dict[str, Any]:
         raise SettingError("style", f"expected a StrokeStyle or a style name, got {_checks.short(style)}")
     angle = _checks.number("angle", given["angle"], *ANGLE_RANGE)
     cross = _checks.number("cross", given["cross"], *ANGLE_RANGE)
-    directions = _directions(given["directions"], tones, angle, cross)
+    layer_from = given["layer_from"]
+    if layer_from is not None:
+        if not isinstance(layer_from, Sequence) or isinstance(layer_from, str | bytes) or len(layer_from) > 3:
+            raise SettingError("layer_from", "expected a list of up to 3 L* values (where layers 2, 3, 4 start)")
+        layer_from = tuple(_checks.number("layer_from", v, 0.0, 100.0) for v in layer_from)
+    directions = (
+        _directions(given["directions"], tones)
+        if given["directions"] is not None
+        else _schedule(ladder, angle, cross, layer_from)
+    )
+    tone_strokes = _tone_strokes(given["tone_strokes"], style)
     candidates = _candidates(given["candidates"])
     scales = _checks.integer("goodness_scales", given["goodness_scales"], 0, 4)
     min_stroke = given["min_stroke_size"]
@@ -282,7 +376,57 @@ def _resolve(given: dict[str, Any]) -> dict[str, Any]:
         "min_stroke_size": min_stroke,
         "angle": angle,
         "cross": cross,
+        "layer_from": layer_from,
+        "tone_strokes": tone_strokes,
     }
+
+
+def _schedule(
+    ladder: Sequence[float], angle: float, cross: float, layer_from: Sequence[float] | None
+) -> tuple[tuple[float, ...], ...]:
+    starts = None if layer_from is None else layer_starts(ladder, layer_from)
+    return default_directions(len(ladder), angle, cross, starts)
+
+
+def _tone_strokes(raw: Any, base: StrokeStyle) -> tuple[tuple[float, StrokeStyle], ...] | None:
+    """``[[tone_stroke]]`` tables (or ``(L, StrokeStyle)`` pairs) as ``(L, style)``, lightest first."""
+    if raw is None:
+        return None
+    if not isinstance(raw, Sequence) or isinstance(raw, str | bytes) or len(raw) > 64:
+        raise SettingError("tone_stroke", "expected a list of up to 64 tables, each an L and stroke parameters")
+    out = []
+    for k, entry in enumerate(raw):
+        name = f"tone_stroke[{k}]"
+        if isinstance(entry, tuple) and len(entry) == 2 and isinstance(entry[1], StrokeStyle):
+            entry = {"L": entry[0], **_differences(base, entry[1])}
+        if not isinstance(entry, Mapping) or "L" not in entry:
+            raise SettingError(name, "expected a table with an L (L*) and stroke parameters")
+        L = _checks.number(f"{name}.L", entry["L"], 0.0, 100.0)
+        overrides = {key: v for key, v in entry.items() if key != "L"}
+        for key in overrides:
+            if key in PAPER_PARAMETERS:
+                raise SettingError(f"{name}.{key}", "is the paper's, the same under every tone: set it in [stroke]")
+            if key == "name":
+                raise SettingError(f"{name}.name", "a tone's strokes can't be named: give its parameters")
+        try:
+            style = base.with_overrides(overrides)
+        except SettingError as e:
+            raise SettingError(f"{name}.{e.field.removeprefix('stroke.')}", e.message) from None
+        out.append((L, style))
+    return tuple(sorted(out, key=lambda e: -e[0]))
+
+
+def _differences(base: StrokeStyle, style: StrokeStyle) -> dict[str, Any]:
+    a, b = base.to_dict(), style.to_dict()
+    return {k: v for k, v in b.items() if k != "name" and v != a[k]}
+
+
+def _tone_stroke_tables(
+    base: StrokeStyle, entries: Sequence[tuple[float, StrokeStyle]] | None
+) -> list[dict[str, Any]] | None:
+    if entries is None:
+        return None
+    return [{"L": L, **_differences(base, style)} for L, style in entries]
 
 
 def _ladder(raw: Any) -> tuple[str, tuple[float, ...] | None]:
@@ -307,9 +451,7 @@ def _ladder(raw: Any) -> tuple[str, tuple[float, ...] | None]:
     return "custom", tuple(values)
 
 
-def _directions(raw: Any, tones: int, angle: float = 0.0, cross: float = 90.0) -> tuple[tuple[float, ...], ...]:
-    if raw is None:
-        return default_directions(tones, angle, cross)
+def _directions(raw: Any, tones: int) -> tuple[tuple[float, ...], ...]:
     if not isinstance(raw, Sequence) or isinstance(raw, str | bytes) or len(raw) != tones:
         raise SettingError("directions", f"expected a list of {tones} lists of angles (one per tone)")
     out = []

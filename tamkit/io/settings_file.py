@@ -52,7 +52,8 @@ def _toml_value(value: Any) -> str:
 
 
 def to_toml(values: Mapping[str, Any], header: str = "") -> str:
-    """Settings as TOML text: plain keys first, then one ``[table]`` per mapping value (one level).
+    """Settings as TOML text: plain keys first, then one ``[table]`` per mapping value, then one
+    ``[[table]]`` per mapping in a list of mappings (one level each).
 
     Examples
     --------
@@ -62,12 +63,26 @@ def to_toml(values: Mapping[str, Any], header: str = "") -> str:
     <BLANKLINE>
     [stroke]
     width = 2.5
+    >>> print(to_toml({"tone_stroke": [{"L": 80.0}, {"L": 40.0, "width": 3}]}), end="")
+    <BLANKLINE>
+    [[tone_stroke]]
+    L = 80.0
+    <BLANKLINE>
+    [[tone_stroke]]
+    L = 40.0
+    width = 3
     >>> tomllib.loads(to_toml({"style": 'say "hi"'}))
     {'style': 'say "hi"'}
     """
     lines = [f"# {line}".rstrip() for line in header.splitlines()]
     tables = {k: v for k, v in values.items() if isinstance(v, Mapping)}
-    lines += [f"{k} = {_toml_value(v)}" for k, v in values.items() if k not in tables]
+    arrays = {
+        k: v for k, v in values.items() if isinstance(v, list | tuple) and v and all(isinstance(t, Mapping) for t in v)
+    }
+    lines += [f"{k} = {_toml_value(v)}" for k, v in values.items() if k not in tables and k not in arrays]
     for name, table in tables.items():
         lines += ["", f"[{name}]"] + [f"{k} = {_toml_value(v)}" for k, v in table.items()]
+    for name, array in arrays.items():
+        for table in array:
+            lines += ["", f"[[{name}]]"] + [f"{k} = {_toml_value(v)}" for k, v in table.items()]
     return "\n".join(lines) + "\n"

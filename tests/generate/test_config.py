@@ -90,6 +90,14 @@ BAD = [
     ({"candidates": [1, 2, 3]}, "candidates: expected an integer or"),
     ({"min_stroke_size": 1024, "size": 64}, "min_stroke_size: 1024 exceeds size 64"),
     ({"seed": -1}, "seed: must be between 0"),
+    ({"layer_from": 40}, "layer_from: expected a list of up to 3"),
+    ({"layer_from": [40, "x"]}, "layer_from: expected a number"),
+    ({"tone_stroke": {"L": 3}}, "tone_stroke: expected a list"),
+    ({"tone_stroke": [{"width": 3}]}, r"tone_stroke\[0\]: expected a table with an L"),
+    ({"tone_stroke": [{"L": 50, "width": 99}]}, r"tone_stroke\[0\]\.width: must lie in"),
+    ({"tone_stroke": [{"L": 50, "wobble": 1}]}, r"tone_stroke\[0\]\.wobble: unknown key"),
+    ({"tone_stroke": [{"L": 50, "grain": 0.5}]}, r"tone_stroke\[0\]\.grain: is the paper's"),
+    ({"tone_stroke": [{"L": 150}]}, r"tone_stroke\[0\]\.L: must lie in"),
 ]
 
 
@@ -129,6 +137,31 @@ def test_to_dict_is_plain_data():
     d = TamConfig(size=16, ladder=[90, 50]).to_dict()
     assert list(d) == [
         "size", "tones", "seed", "ladder", "ladder_name", "style", "directions", "candidates", "goodness_scales",
-        "min_stroke_size", "angle", "cross",
+        "min_stroke_size", "angle", "cross", "layer_from", "tone_stroke",
     ]  # fmt: skip
     assert d["ladder"] == [90.0, 50.0] and d["style"]["name"] == "pencil" and d["candidates"] == [48, 16]
+
+
+def test_layer_from_moves_the_schedules_layers_for_any_ladder():
+    cfg = TamConfig(size=16, ladder=[93, 83, 72, 60, 44, 24], layer_from=[44.3, 23.0], angle=10)
+    assert cfg.directions == ((10.0,),) * 4 + ((100.0,), (10.0, 100.0))  # crossing at 44, no tone ≤ 23: no diagonal
+    eight = cfg.replace(ladder="reference", tones=8)  # the same L* thresholds on another ladder
+    first_cross = next(k for k, d in enumerate(eight.directions) if 100.0 in d)
+    assert eight.ladder[first_cross] <= 44.3 < eight.ladder[first_cross - 1]
+    assert TamConfig(size=16, layer_from=None).directions == default_directions(6)
+
+
+def test_tone_strokes_pick_the_nearest_entry_and_survive_a_settings_file(tmp_path):
+    from tamkit.io.settings_file import to_toml
+
+    entries = [{"L": 40, "width": 3.0}, {"L": 88, "darkness": 0.5}]
+    cfg = TamConfig(size=16, ladder=[90, 70, 50, 30], style="ink", tone_strokes=entries)
+    assert [s.width for s in cfg.tone_style_list()] == [1.6, 1.6, 3.0, 3.0]
+    assert [s.darkness for s in cfg.tone_style_list()] == [0.5, 0.5, 0.97, 0.97]
+    assert cfg.tone_strokes[0][0] == 88.0  # lightest first
+    path = tmp_path / "s.toml"
+    path.write_text(to_toml(cfg.to_settings()))
+    back = TamConfig.from_toml(path)
+    assert back == cfg
+    assert back.to_settings()["tone_stroke"] == [{"L": 88.0, "darkness": 0.5}, {"L": 40.0, "width": 3.0}]
+    assert "tone_stroke" not in TamConfig(size=16).to_settings()

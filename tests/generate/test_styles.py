@@ -73,3 +73,26 @@ def test_tiny_patches_are_refused_not_allocated():
     with pytest.raises(SettingError, match="stroke.patch_size"):
         StrokeStyle(patch_size=1e-6)
     assert StrokeStyle(patch_size=0.0).patch_size == 0.0
+
+
+def test_per_tone_styles_draw_each_tones_new_strokes_and_still_nest():
+    from tamkit.colour import measure_tone
+    from tamkit.generate.builder import build_tam
+    from tamkit.generate.config import TamConfig
+    from tamkit.generate.strokes import STROKE_COLUMNS
+
+    cfg = TamConfig(
+        size=64,
+        seed=3,
+        ladder=[90, 75, 60, 45],
+        tone_strokes=[{"L": 90, "width": 1.0, "width_jitter": 0.0}, {"L": 50, "width": 4.0, "width_jitter": 0.0}],
+    )
+    tam = build_tam(cfg)
+    width, tone = STROKE_COLUMNS.index("width"), STROKE_COLUMNS.index("tone")
+    for k in range(4):
+        drawn = tam.strokes[tam.strokes[:, tone] == k, width]
+        assert len(drawn) and (drawn == (1.0 if k < 2 else 4.0)).all(), k
+        for j, lv in enumerate(tam.tones[k].levels):
+            assert abs(measure_tone(lv.image).L - cfg.ladder[k]) <= 0.5, (k, j)
+            if k:
+                assert (lv.image <= tam.tones[k - 1].levels[j].image).all(), (k, j)
