@@ -408,8 +408,9 @@ def fit(samples: tuple[Path, ...], out: Path, force: bool, quiet: bool) -> None:
     """Estimate a stroke style from drawn or scanned swatches, as a settings file for 'tamkit generate --config'.
 
     SAMPLES: PNG or JPEG swatches (grey or RGB, at least 128 px), read against their paper; one,
-    or a drawn set (one per tone: their L* become the ladder). Writes OUT and, beside it, OUT
-    with .png: each sample next to a tone generated like it at the same L* and size.
+    or a drawn set (one per tone: their L* become the ladder, each its own [[tone_stroke]]).
+    Writes OUT and, beside it, OUT with .png: each sample next to a tone generated like it at
+    the same L* and size.
     """
     from tamkit.jobs import fit_files
 
@@ -426,6 +427,13 @@ def fit(samples: tuple[Path, ...], out: Path, force: bool, quiet: bool) -> None:
         "width_jitter",
         "darkness",
         "darkness_jitter",
+        "curvature",
+        "waviness",
+        "pressure",
+        "pressure_shape",
+        "taper_start",
+        "taper_end",
+        "grain",
         "patch_size",
         "patch_turn",
     )

@@ -263,10 +263,16 @@ def style_figures() -> None:
         write_rgb(IMAGES / f"style_{name}.png", row)
 
 
+#: Seeds each distance in docs/styles.md's table is averaged over (a tone's look varies by seed).
+TABLE_SEEDS = (0, 1, 2)
+
+
 def style_table() -> None:
-    """docs/styles.md's table: the style distance of the default style and of the style `tamkit fit`
-    estimates from each drawn sample, from that sample."""
-    from tamkit.measurement.fit import fit_samples, tone_like
+    """docs/styles.md's tables: the style distance of the default style and of the style `tamkit
+    fit` estimates, from each drawn sample (fitted alone), and from each tone of the reference set
+    fitted as a set; each the mean over `TABLE_SEEDS`."""
+    from tamkit.colour import linear_to_code
+    from tamkit.measurement.fit import default_tones, fit_samples, generated_tones
     from tamkit.measurement.samples import read_sample
     from tamkit.measurement.style import style_distance, style_stats
 
@@ -276,34 +282,47 @@ def style_table() -> None:
         print(f"no samples in {shared}: skipping the table in docs/styles.md", file=sys.stderr)
         return
     names = ("histogram", "orientation", "width", "correlation", "spectrum")
-    rows = [
+    header = [
         "| sample | L* | default | fitted | default / fitted | " + " | ".join(names) + " |",
         "|---|---:|---:|---:|---:|" + "---:|" * len(names),
     ]
-    for path in paths:
-        sample = read_sample(path)
-        fit = fit_samples([sample])
-        fitted, crop = tone_like(sample, fit.style, fit.angle, fit.cross)
-        default, _ = tone_like(sample)
-        target = style_stats(crop)
-        d, f = style_distance(target, style_stats(default)), style_distance(target, style_stats(fitted))
-        parts = " | ".join(f"{d.components[k]:.2f} → {f.components[k]:.2f}" for k in names)
-        rows.append(
-            f"| {path.parent.name}/{path.name} | {sample.L:.1f} | {d.total:.2f} | **{f.total:.2f}** | "
-            f"{d.total / max(f.total, 1e-9):.2f}× | {parts} |"
-        )
-        if path.parent.name == "jot-lib-hatching":
-            gap = np.full((crop.shape[0], 8), 255, np.uint8)
-            from tamkit.colour import linear_to_code
 
-            pic = np.hstack([linear_to_code(crop).astype(np.uint8), gap, linear_to_code(fitted).astype(np.uint8)])
-            write_png(IMAGES / f"fit_{path.stem}.png", pic)
+    def rows_for(group: list[Path]) -> list[str]:
+        samples = [read_sample(p) for p in group]
+        fit = fit_samples(samples)
+        sums = [[{k: 0.0 for k in names}, {k: 0.0 for k in names}] for _ in samples]
+        for seed in TABLE_SEEDS:
+            tones = zip(generated_tones(fit, seed), default_tones(samples, seed), strict=True)
+            for i, ((fitted, crop), (default, _)) in enumerate(tones):
+                target = style_stats(crop)
+                for j, image in enumerate((default, fitted)):
+                    for k, v in style_distance(target, style_stats(image)).components.items():
+                        sums[i][j][k] += v / len(TABLE_SEEDS)
+                if seed == 0 and len(group) == 1 and group[0].parent.name == "jot-lib-hatching":
+                    gap = np.full((crop.shape[0], 8), 255, np.uint8)
+                    pic = np.hstack([linear_to_code(crop), gap, linear_to_code(fitted)]).astype(np.uint8)
+                    write_png(IMAGES / f"fit_{group[0].stem}.png", pic)
+        out = []
+        for path, sample, (d, f) in zip(group, samples, sums, strict=True):
+            dt, ft = float(np.mean(list(d.values()))), float(np.mean(list(f.values())))
+            parts = " | ".join(f"{d[k]:.2f} → {f[k]:.2f}" for k in names)
+            out.append(
+                f"| {path.parent.name}/{path.name} | {sample.L:.1f} | {dt:.2f} | **{ft:.2f}** | "
+                f"{dt / max(ft, 1e-9):.2f}× | {parts} |"
+            )
+        return out
+
+    alone = [row for path in paths for row in rows_for([path])]
+    drawn_set = sorted(REFERENCE.glob("hatch_*.*"))
+    tables = {"distance table": header + alone, "set table": header + (rows_for(drawn_set) if drawn_set else [])}
     doc = DOCS / "styles.md"
     text = doc.read_text()
-    start, end = "<!-- distance table: docs/make_figures.py -->", "<!-- end of table -->"
-    head, rest = text.split(start)
-    _, tail = rest.split(end)
-    doc.write_text(head + start + "\n" + "\n".join(rows) + "\n" + end + tail)
+    for name, rows in tables.items():
+        start, end = f"<!-- {name}: docs/make_figures.py -->", "<!-- end of table -->"
+        head, rest = text.split(start)
+        _, tail = rest.split(end, 1)
+        text = head + start + "\n" + "\n".join(rows) + "\n" + end + tail
+    doc.write_text(text)
 
 
 def write_rgb(path: Path, rgb: np.ndarray) -> None:

@@ -239,7 +239,7 @@ def fit_files(paths: list[Path], out: Path, force: bool = False) -> FitReport:
     from tamkit.colour import linear_to_code
     from tamkit.io.images import encode_png
     from tamkit.io.settings_file import to_toml
-    from tamkit.measurement.fit import estimate, fit_samples, tone_like
+    from tamkit.measurement.fit import default_tones, estimate, fit_samples, generated_tones
     from tamkit.measurement.samples import Sample, read_sample
     from tamkit.measurement.style import style_distance, style_stats
 
@@ -250,9 +250,8 @@ def fit_files(paths: list[Path], out: Path, force: bool = False) -> FitReport:
     samples = [read_sample(p) for p in paths]
     fit = fit_samples(samples)
     rows, pictures = [], []
-    for sample, est in zip(samples, fit.estimates, strict=True):
-        fitted, crop = tone_like(sample, fit.style, fit.angle, fit.cross)
-        default, _ = tone_like(sample)
+    tones = zip(samples, fit.estimates, generated_tones(fit), default_tones(samples), strict=True)
+    for sample, est, (fitted, crop), (default, _) in tones:
         target = style_stats(crop)
         result = Sample(sample.name, fitted, (1.0, 1.0, 1.0), sample.L)
         rows.append(
@@ -260,7 +259,7 @@ def fit_files(paths: list[Path], out: Path, force: bool = False) -> FitReport:
                 "sample": sample.name,
                 "L": sample.L,
                 "estimates": est,
-                "result": estimate(result),
+                "result": estimate(result, direction=est["angle"]),
                 "default": style_distance(target, style_stats(default)),
                 "fitted": style_distance(target, style_stats(fitted)),
             }

@@ -315,7 +315,11 @@ class TamConfig:
     def from_toml(cls, path: str | os.PathLike, **overrides: Any) -> TamConfig:
         """A config from a TOML settings file, with some keys overridden (``None`` values ignored)."""
         values = read_toml(Path(path))
-        values.update({k: v for k, v in overrides.items() if v is not None})
+        given = {k: v for k, v in overrides.items() if v is not None}
+        ladder = values.get("ladder")
+        if "tones" in given and "ladder" not in given and is_value_list(ladder) and len(ladder) != given["tones"]:
+            given["ladder"] = resample_ladder(ladder, given["tones"])  # a file's own ladder, at the tones asked for
+        values.update(given)
         return cls.from_dict(values)
 
 
@@ -427,6 +431,28 @@ def _tone_stroke_tables(
     if entries is None:
         return None
     return [{"L": L, **_differences(base, style)} for L, style in entries]
+
+
+def is_value_list(raw: Any) -> bool:
+    return isinstance(raw, list) and len(raw) >= 2 and all(isinstance(v, int | float) for v in raw)
+
+
+def resample_ladder(ladder: Sequence[float], tones: Any) -> Any:
+    """A ladder's L* at ``tones`` evenly spaced places from its first tone to its last (linear
+    between neighbours); ``tones`` as given when it is not a whole number in range (checked later).
+
+    >>> resample_ladder([90.0, 60.0, 30.0], 5)
+    [90.0, 75.0, 60.0, 45.0, 30.0]
+    """
+    if isinstance(tones, bool) or not isinstance(tones, int) or not TONES_RANGE[0] <= tones <= TONES_RANGE[1]:
+        return list(ladder)
+    last = len(ladder) - 1
+    out = []
+    for k in range(tones):
+        x = k * last / (tones - 1)
+        i = min(int(x), last - 1)
+        out.append(round(ladder[i] + (ladder[i + 1] - ladder[i]) * (x - i), 3))
+    return out
 
 
 def _ladder(raw: Any) -> tuple[str, tuple[float, ...] | None]:

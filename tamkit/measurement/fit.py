@@ -26,6 +26,7 @@ the crossing family and the diagonal layers (`tamkit.generate.config.default_dir
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from typing import Any
@@ -41,30 +42,17 @@ _BINS = 36
 #: A second family needs this share of the first's weight, this far from it.
 SECOND_FAMILY_SHARE = 0.35
 SECOND_FAMILY_GAP = 30.0
+#: Below this share of ink, strokes are apart enough to read their bend and waves.
+SEPARATE_INK = 0.45
+#: ... and when at least this share of the skeleton is in long simple pieces (few crossings).
+LONG_PIECES = 0.5
+#: Read only from a sample whose strokes are apart (`SEPARATE_INK`).
+SHAPE_KEYS = ("curvature", "waviness")
+#: A sample's grain estimate under this is smooth ink (a scan's noise and JPEG's blocks read
+#: about 0.02 to 0.03 there): no paper grain is fitted.
+GRAINY = 0.04
 #: Over this many strokes, a fitted style draws several per round.
 MANY_STROKES = 6000
-
-
-@dataclass(frozen=True)
-class FitResult:
-    """A style estimated from one or more samples."""
-
-    style: StrokeStyle
-    angle: float  # main family, degrees (0 = along +x, y down)
-    cross: float  # the crossing family's turn from it, degrees
-    samples: list[Sample] = field(default_factory=list)
-    estimates: list[dict[str, float]] = field(default_factory=list)  # per sample
-
-    def settings(self) -> dict[str, Any]:
-        """The settings file's keys: the style in ``[stroke]``, the schedule's two angles, and for
-        several samples their tones as the ladder (a command line's ``--ladder``/``--tones`` win)."""
-        stroke = self.style.to_dict()
-        stroke.pop("name")
-        values: dict[str, Any] = {"angle": round(self.angle, 2), "cross": round(self.cross, 2)}
-        if len(self.samples) > 1:
-            values["ladder"] = sorted((round(s.L, 2) for s in self.samples), reverse=True)
-        values["stroke"] = {k: (round(v, 4) if isinstance(v, float) else v) for k, v in stroke.items()}
-        return values
 
 
 def _circ_mean(angles: np.ndarray, weights: np.ndarray) -> float:
@@ -107,34 +95,124 @@ def _families(angle: np.ndarray, weight: np.ndarray) -> list[float]:
     return fams
 
 
-def _run_lengths(ink: np.ndarray, direction: float) -> tuple[float, float]:
-    """Stroke length: the ink turned so the main family runs along the rows (OpenCV), and the
-    runs of ink along them (crossing strokes are ink too, so they do not cut a stroke short, as
-    they cut its detected segments); the 40th and 90th percentiles, weighted by length."""
+def _turned(image: np.ndarray, direction: float, nearest: bool) -> np.ndarray:
+    """The image turned (OpenCV) so that strokes at ``direction`` run along its rows, start left."""
     import cv2
 
-    h, w = ink.shape
+    h, w = image.shape
     turn = cv2.getRotationMatrix2D((w / 2, h / 2), direction, 1.0)  # counter-clockwise on screen
-    rows = cv2.warpAffine(ink.astype(np.uint8), turn, (w, h), flags=cv2.INTER_NEAREST, borderValue=0) > 0
+    flags = cv2.INTER_NEAREST if nearest else cv2.INTER_LINEAR
+    return cv2.warpAffine(image, turn, (w, h), flags=flags, borderValue=0 if nearest else 1.0)
+
+
+def _runs(ink: np.ndarray, direction: float) -> dict[str, float]:
+    """Stroke length: the ink turned so the main family runs along the rows, and the runs of ink
+    along them (crossing strokes are ink too, so they do not cut a stroke short, as they cut its
+    detected segments); the 40th and 90th percentiles, weighted by length (px)."""
+    h, w = ink.shape
+    rows = _turned(ink.astype(np.uint8), direction, True) > 0
     # only the middle of the turned image, where no corner of the original was cut away
-    m0, m1 = int(0.15 * h), int(0.85 * h)
     runs = []
-    for row in rows[m0:m1, int(0.15 * w) : int(0.85 * w)]:
+    for row in rows[int(0.15 * h) : int(0.85 * h), int(0.15 * w) : int(0.85 * w)]:
         edges = np.flatnonzero(np.diff(np.r_[0, row.astype(np.int8), 0]))
         runs.extend((edges[1::2] - edges[::2]).tolist())
-    runs = np.array([r for r in runs if r >= 3], dtype=np.float64)
-    if len(runs) == 0:
-        return 0.05 * w, 0.2 * w
-    order = np.argsort(runs)
-    cum = np.cumsum(runs[order]) / runs.sum()
-    return float(runs[order][np.searchsorted(cum, 0.4)]), float(
-        runs[order][min(np.searchsorted(cum, 0.9), len(runs) - 1)]
-    )
+    runs_px = np.array([r for r in runs if r >= 3], dtype=np.float64)
+    if len(runs_px) == 0:
+        return {"length_q40": 0.05 * w, "length_q90": 0.2 * w}
+    order = np.sort(runs_px)
+    cum = np.cumsum(order) / order.sum()
+    return {
+        "length_q40": float(order[np.searchsorted(cum, 0.4)]),
+        "length_q90": float(order[min(np.searchsorted(cum, 0.9), len(order) - 1)]),
+    }
 
 
-def estimate(sample: Sample) -> dict[str, float]:
+def _pieces(skeleton: np.ndarray, lum: np.ndarray, dt: np.ndarray, direction: float, stroke_px: float) -> dict:
+    """What the skeleton's simple pieces show (junctions removed, OpenCV's connected components):
+    each piece of 16 px or more in its own frame (principal axis, pointing along ``direction``).
+
+    - bend and waves: a parabola fitted across the piece; its curvature times the stroke length
+      over 8 is the bend as a fraction of the length (a circular arc's sagitta), the RMS left over
+      (×√2, an amplitude) over the stroke length the waviness (length-weighted medians);
+    - pressure and tapers: the ink's darkness and width (the distance transform) in ten stretches
+      from start to end, at the ends that are the skeleton's end points (a stroke's own end, not
+      a crossing): the ends' darkness against the middle's (pressure), the end's against the
+      start's (lean: ``pressure_shape``), the ends' width against the middle's (tapers);
+    - grain: the darkness's fine variation along the pieces (what a 5 px running mean leaves)
+      relative to its mean — paper tooth in the ink.
+    """
+    import cv2
+
+    sk = skeleton.astype(np.uint8)
+    neighbours = cv2.filter2D(sk, -1, np.ones((3, 3), np.float32), borderType=cv2.BORDER_CONSTANT) - sk
+    simple = (sk > 0) & (neighbours <= 2)
+    _, labels = cv2.connectedComponents(simple.astype(np.uint8), connectivity=8)
+    ys, xs = np.nonzero(labels)
+    lab = labels[ys, xs]
+    order = np.argsort(lab, kind="stable")
+    ys, xs, lab = ys[order], xs[order], lab[order]
+    cuts = np.flatnonzero(np.diff(lab)) + 1
+    u = np.array([math.cos(math.radians(direction)), math.sin(math.radians(direction))])
+    bends, waves, weights, fine = [], [], [], []
+    starts, ends = [], []  # (darkness profile, width profile) at true stroke ends
+    for py, px in zip(np.split(ys, cuts), np.split(xs, cuts), strict=True):
+        if len(py) < 16:
+            continue
+        pts = np.stack([px, py], axis=1).astype(np.float64)
+        centre = pts.mean(axis=0)
+        _, _, vt = np.linalg.svd(pts - centre, full_matrices=False)
+        axis = vt[0] if vt[0] @ u >= 0 else -vt[0]
+        t, d = (pts - centre) @ axis, (pts - centre) @ np.array([-axis[1], axis[0]])
+        if np.ptp(t) < 12:
+            continue
+        coef = np.polyfit(t, d, 2)
+        rest = d - np.polyval(coef, t)
+        bends.append(abs(2.0 * coef[0]))
+        waves.append(math.sqrt(2.0) * float(np.sqrt(np.mean(rest**2))))
+        weights.append(float(np.ptp(t)))
+        o = np.argsort(t)
+        dark = 1.0 - lum[py[o], px[o]]
+        wide = 2.0 * dt[py[o], px[o]]
+        smooth = np.convolve(dark, np.ones(5) / 5, mode="valid")
+        fine.append((float(np.std(dark[2:-2] - smooth)), float(np.mean(dark))))
+        bins = np.minimum((np.arange(len(o)) * 10) // len(o), 9)
+        counts = np.bincount(bins, minlength=10)
+        prof = (np.bincount(bins, dark, minlength=10) / counts, np.bincount(bins, wide, minlength=10) / counts)
+        if neighbours[py[o[0]], px[o[0]]] == 1:
+            starts.append(prof)
+        if neighbours[py[o[-1]], px[o[-1]]] == 1:
+            ends.append(prof)
+    out = dict.fromkeys(("curvature", "waviness", "pressure", "pressure_shape", "taper_start", "taper_end"), 0.0)
+    out["grain"] = 0.0
+    out["long_pieces"] = float(sum(weights) / max(int(sk.sum()), 1))
+    if not weights:
+        return out
+
+    def wmedian(v: list[float]) -> float:
+        o = np.argsort(v)
+        cum = np.cumsum(np.asarray(weights)[o])
+        return float(np.asarray(v)[o][np.searchsorted(cum, 0.5 * cum[-1])])
+
+    out["curvature"] = wmedian(bends) * stroke_px / 8.0
+    out["waviness"] = wmedian(waves) / max(stroke_px, 1.0)
+    out["grain"] = float(np.mean([f for f, _ in fine]) / max(np.mean([m for _, m in fine]), 1e-3))
+    if len(starts) >= 3 and len(ends) >= 3:
+        sd, sw = (np.mean([p[i] for p in starts], axis=0) for i in (0, 1))
+        ed, ew = (np.mean([p[i] for p in ends], axis=0) for i in (0, 1))
+        mid = max(0.5 * float(sd[3:7].mean() + ed[3:7].mean()), 1e-6)
+        wmid = max(0.5 * float(sw[3:7].mean() + ew[3:7].mean()), 1e-6)
+        out["pressure"] = 1.0 - 0.5 * float(sd[0] + ed[9]) / mid
+        out["pressure_shape"] = float(ed[9] - sd[0]) / mid
+        out["taper_start"] = 1.0 - float(sw[0]) / wmid
+        out["taper_end"] = 1.0 - float(ew[9]) / wmid
+    return out
+
+
+def estimate(sample: Sample, direction: float | None = None) -> dict[str, float]:
     """The estimated statistics of one sample (see the module notes): the style's parameters in
-    their units, plus ``families``, ``patch_turn`` and ``ink``."""
+    their units (lengths: fractions of the sample's smaller side), plus ``families``,
+    ``patch_turn`` and ``ink``. ``direction`` (degrees) fixes the main family's direction for the
+    along-stroke measures (a generated tone is measured along its sample's)."""
     import cv2
     from skimage.filters import threshold_otsu
     from skimage.morphology import skeletonize
@@ -172,7 +250,6 @@ def estimate(sample: Sample) -> dict[str, float]:
     hat = cv2.morphologyEx(lum.astype(np.float32), cv2.MORPH_BLACKHAT, disc)
     t = threshold_otsu(hat) if np.ptp(hat) > 0 else 0.5
     ink = (hat > max(t, 0.05)) & (lum < 0.9)
-    q1, q3 = _run_lengths(ink, fams[0])
     skel = skeletonize(ink)
     dt = cv2.distanceTransform(ink.astype(np.uint8), cv2.DIST_L2, 5)
     w = 2.0 * dt[skel] if skel.any() else np.array([2.0])
@@ -180,18 +257,24 @@ def estimate(sample: Sample) -> dict[str, float]:
     # the distance transform's spread along the skeleton gives the jitter
     width = min(float(ink.sum()) / max(int(skel.sum()), 1), float(np.median(w)))  # crossings merge ink
     core = 1.0 - lum[skel] if skel.any() else np.array([0.8])
-    darkness = float(np.percentile(core, 75))
+    main = fams[0] if direction is None else direction
+    runs = _runs(ink, main)
+    pieces = _pieces(skel, lum, dt, main, 0.5 * (runs["length_q40"] + runs["length_q90"]))
     return {
         "families": len(fams),
         "angle": fams[0],
         "cross": float(_circ_diff(fams[1], fams[0])) if len(fams) > 1 else 90.0,
         "angle_jitter": spread,
-        "length_min": float(q1) / n,
-        "length_max": float(q3) / n,
+        "length_min": runs["length_q40"] / n,
+        "length_max": runs["length_q90"] / n,
         "width": width,
         "width_jitter": float(np.subtract(*np.percentile(w, [75, 25]))) / max(2 * width, 1e-6),
-        "darkness": darkness,
+        "darkness": float(np.percentile(core, 75)),
         "darkness_jitter": float(np.subtract(*np.percentile(core, [75, 25]))) / 2,
+        **pieces,
+        # strokes apart enough for their skeleton to follow them (denser ink merges them, and
+        # the pieces' bends are then the gaps' shapes): bend and waves are only read from these
+        "separate": float(ink.mean() < SEPARATE_INK and pieces["long_pieces"] >= LONG_PIECES),
         "patch_turn": patch_turn if patchy else 0.0,
         "patch_size": 1.0 / k if patchy else 0.0,
         "ink": float(ink.mean()),
@@ -205,65 +288,307 @@ def _clip(v: float, key: str) -> float:
     return float(min(max(v, lo), hi))
 
 
-def style_from(estimates: list[dict[str, float]], n: int, L: float) -> StrokeStyle:
-    """A style from per-sample estimates (medians across samples)."""
-    med = {k: float(np.median([e[k] for e in estimates])) for k in estimates[0]}
-    width = _clip(med["width"], "width")
-    lmax = _clip(max(med["length_max"], 2.0 * width / n), "length_max")
-    lmin = _clip(min(med["length_min"], lmax), "length_min")
-    darkness = _clip(med["darkness"], "darkness")
-    # the ink the darkest sample needs must be reachable in bounded work: many small strokes batch
-    coverage = math.log(1.0 / max(min(0.99, ((L + 16) / 116) ** 3), 1e-3)) / darkness
-    strokes = coverage * n * n / (width * max(0.5 * (lmin + lmax) * n, 1.0))
-    patchy = med["patch_size"] > 0
-    return StrokeStyle(
-        name="pencil",
-        width=width,
-        width_jitter=_clip(med["width_jitter"], "width_jitter"),
-        length_min=lmin,
-        length_max=lmax,
-        angle_jitter=_clip(med["angle_jitter"], "angle_jitter"),
-        darkness=darkness,
-        darkness_jitter=_clip(med["darkness_jitter"], "darkness_jitter"),
-        curvature=0.01,
-        waviness=0.0,
-        taper_start=0.15,
-        taper_end=0.25,
-        tip=0.4,
-        pressure=0.3,
-        patch_size=med["patch_size"] if patchy else 0.0,
-        patch_spread=_clip(1.5 * med["patch_turn"], "patch_spread") if patchy else 0.0,
-        batch=8 if strokes > MANY_STROKES else 1,
+#: What the calibration matches, sample against generated tone, and how: each parameter moved by
+#: the estimate's difference times a slope (``ratio``: scaled by the estimates' ratio), each step
+#: at most ``limit``; `TOLERANCE` says how close counts as matched.
+CALIBRATION: dict[str, tuple[str, float, float]] = {
+    "width": ("ratio", 1.0, 1.4),
+    "length_min": ("ratio", 1.0, 1.6),
+    "length_max": ("ratio", 1.0, 1.6),
+    "angle_jitter": ("step", 1.0, 5.0),
+    "darkness": ("step", 1.0, 0.15),
+    "darkness_jitter": ("step", 1.0, 0.1),
+    "curvature": ("step", 5.0, 0.05),
+    "waviness": ("step", 5.0, 0.02),
+    "grain": ("step", 20.0, 0.25),
+}
+TOLERANCE = {
+    "width": 0.1,  # of the log
+    "length_min": 0.15,
+    "length_max": 0.15,
+    "angle_jitter": 1.5,
+    "darkness": 0.03,
+    "darkness_jitter": 0.02,
+    "curvature": 0.005,
+    "waviness": 0.003,
+    "grain": 0.01,
+}
+#: Rounds of generate, measure, correct after the first guess, and the share of each correction
+#: taken (the estimates of a generated tone are noisy: a full step overshoots).
+ROUNDS = 4
+DAMPING = 0.7
+
+
+def mismatch(sample: dict[str, float], result: dict[str, float]) -> float:
+    """How far a generated tone's estimates are from its sample's: the squared differences in
+    `TOLERANCE` units, summed (the calibration's own measure, not the style distance)."""
+    total = 0.0
+    for key, tol in TOLERANCE.items():
+        if (key in SHAPE_KEYS and not sample["separate"]) or (key == "grain" and sample["grain"] < GRAINY):
+            continue
+        if CALIBRATION[key][0] == "ratio":
+            d = math.log(max(result[key], 1e-6) / max(sample[key], 1e-6))
+        else:
+            d = result[key] - sample[key]
+        total += (d / tol) ** 2
+    return total
+
+
+def first_guess(e: dict[str, float], n: int, L: float) -> StrokeStyle:
+    """A style straight from one sample's estimates (lengths as fractions of the texture ``n``)."""
+    width = _clip(e["width"], "width")
+    lmax = _clip(max(e["length_max"], 2.0 * width / n), "length_max")
+    lmin = _clip(min(e["length_min"], lmax), "length_min")
+    patchy = e["patch_size"] > 0
+    return _batched(
+        StrokeStyle(
+            name="pencil",
+            width=width,
+            width_jitter=_clip(e["width_jitter"], "width_jitter"),
+            length_min=lmin,
+            length_max=lmax,
+            angle_jitter=_clip(e["angle_jitter"], "angle_jitter"),
+            darkness=_clip(e["darkness"], "darkness"),
+            darkness_jitter=_clip(e["darkness_jitter"], "darkness_jitter"),
+            curvature=_clip(e["curvature"], "curvature") if e["separate"] else 0.01,
+            waviness=_clip(e["waviness"], "waviness") if e["separate"] else 0.0,
+            taper_start=0.15,
+            taper_end=0.25,
+            tip=0.4,
+            pressure=0.3,
+            grain=0.0,
+            patch_size=e["patch_size"] if patchy else 0.0,
+            patch_spread=_clip(1.5 * e["patch_turn"], "patch_spread") if patchy else 0.0,
+        ),
+        n,
+        L,
     )
 
 
-def fit_samples(samples: list[Sample]) -> FitResult:
-    """Estimate a style from samples (one, or a drawn set: one per tone)."""
+def _batched(style: StrokeStyle, n: int, L: float) -> StrokeStyle:
+    """The style drawing several strokes a round when its tone needs very many of them."""
+    coverage = math.log(1.0 / max(min(0.99, ((L + 16) / 116) ** 3), 1e-3)) / style.darkness
+    strokes = coverage * n * n / (style.width * max(0.5 * (style.length_min + style.length_max) * n, 1.0))
+    return dataclasses.replace(style, batch=8 if strokes > MANY_STROKES else 1)
+
+
+def corrected(style: StrokeStyle, sample: dict[str, float], result: dict[str, float], n: int, L: float) -> StrokeStyle:
+    """One calibration step: each `CALIBRATION` parameter moved by what its estimate missed by."""
+    values = {}
+    for key, (how, slope, limit) in CALIBRATION.items():
+        v = getattr(style, key)
+        if key in SHAPE_KEYS and not sample["separate"]:
+            continue
+        if key == "grain" and sample["grain"] < GRAINY:
+            continue
+        if how == "ratio":
+            r = (max(sample[key], 1e-6) / max(result[key], 1e-6)) ** (slope * DAMPING)
+            v *= min(max(r, 1.0 / limit), limit)
+        else:
+            v += min(max(DAMPING * slope * (sample[key] - result[key]), -limit), limit)
+        values[key] = _clip(v, key)
+    values["length_min"] = min(values["length_min"], values["length_max"])
+    values["width"] = min(values.get("width", style.width), values["length_max"] * n)
+    return _batched(dataclasses.replace(style, **values), n, L)
+
+
+def _crossing(estimates: list[dict[str, float]], Ls: list[float]) -> tuple[float, tuple[float, ...]]:
+    """The crossing family's turn and where the schedule's layers start (``layer_from``): the
+    crossing layer at the lightest sample that shows a second family (else where the default
+    schedule starts it on the reference ladder, or just darker than the darkest sample, whichever
+    is darker), the diagonal layer just darker than the darkest sample (or the default's)."""
+    from tamkit.generate.config import default_layer_starts
+    from tamkit.generate.ladders import LADDERS
+
+    reference = LADDERS["reference"].values(6)
+    defaults = [reference[k] for k in default_layer_starts(6)]
+    darkest = min(Ls) - 0.05
+    crossed = [(L, e) for L, e in zip(Ls, estimates, strict=True) if e["families"] > 1]
+    if crossed:
+        L, e = max(crossed, key=lambda c: c[0])
+        cross, cross_from = float(e["cross"]), L + 0.05
+    else:
+        cross, cross_from = 90.0, min(defaults[0], darkest)
+    return cross, (round(cross_from, 2), round(min(defaults[1], darkest, cross_from - 0.1), 2))
+
+
+@dataclass(frozen=True)
+class FitResult:
+    """A style estimated from one or more samples: per sample its style, and the schedule."""
+
+    styles: list[StrokeStyle]  # per sample, in the samples' order
+    angle: float  # main family, degrees (0 = along +x, y down)
+    cross: float  # the crossing family's turn from it, degrees
+    layer_from: tuple[float, ...]  # L* where the crossing and the diagonal layers start
+    samples: list[Sample] = field(default_factory=list)
+    estimates: list[dict[str, float]] = field(default_factory=list)  # per sample
+    mismatches: list[float] = field(default_factory=list)  # the calibration's, per round
+
+    @property
+    def style(self) -> StrokeStyle:
+        """The lightest sample's style: the settings file's ``[stroke]``."""
+        return self.styles[int(np.argmax([s.L for s in self.samples]))]
+
+    def settings(self) -> dict[str, Any]:
+        """The settings file's keys: the lightest sample's style in ``[stroke]``, the schedule's
+        angles and layer starts, and for several samples their tones as the ladder (a command
+        line's ``--ladder``/``--tones`` win) and each one's style as a ``[[tone_stroke]]``."""
+        from tamkit.generate.config import TamConfig
+
+        def rounded(style: StrokeStyle) -> dict[str, Any]:
+            values = style.to_dict()
+            values.pop("name")
+            return {k: (round(v, 4) if isinstance(v, float) else v) for k, v in values.items()}
+
+        values: dict[str, Any] = {
+            "angle": round(self.angle, 2),
+            "cross": round(self.cross, 2),
+            "layer_from": list(self.layer_from),
+        }
+        if len(self.samples) > 1:
+            values["ladder"] = list(_set_ladder([s.L for s in self.samples]))
+        base = rounded(self.style)
+        values["stroke"] = base
+        if len(self.samples) > 1:
+            entries = []
+            for L, style in sorted(zip(values["ladder"], self._lightest_first(), strict=True), key=lambda e: -e[0]):
+                own = rounded(style)
+                entries.append({"L": L, **{k: v for k, v in own.items() if v != base[k] and k not in ("grain",)}})
+            values["tone_stroke"] = entries
+        TamConfig.from_dict(values)  # what is written must read back
+        return values
+
+    def _lightest_first(self) -> list[StrokeStyle]:
+        order = np.argsort([-s.L for s in self.samples], kind="stable")
+        return [self.styles[i] for i in order]
+
+    def config(self, seed: int = 0):
+        """The config the fit was judged with: the settings at the samples' size, on the samples'
+        ladder (one sample: the reference ladder with its nearest tone moved to the sample's L*)."""
+        from tamkit.generate.config import TamConfig
+
+        values = self.settings()
+        values["ladder"] = list(_test_ladder([s.L for s in self.samples])[0])
+        return TamConfig.from_dict({**values, "size": _test_size(self.samples), "seed": seed})
+
+    def tones(self) -> list[int]:
+        """Per sample, its tone in `config`'s ladder."""
+        return _test_ladder([s.L for s in self.samples])[1]
+
+
+def _set_ladder(Ls: list[float]) -> tuple[float, ...]:
+    """A drawn set's L* as a ladder: darkening, each at least 0.1 darker than the one before."""
+    out: list[float] = []
+    for L in sorted(Ls, reverse=True):
+        v = round(min(99.9, max(0.5, L)), 2)
+        out.append(v if not out else min(v, round(out[-1] - 0.1, 2)))
+    return tuple(out)
+
+
+def _test_ladder(Ls: list[float]) -> tuple[tuple[float, ...], list[int]]:
+    """The ladder a fit is judged on and each sample's tone in it."""
+    from tamkit.generate.ladders import LADDERS
+
+    if len(Ls) > 1:
+        ladder = _set_ladder(Ls)
+        order = np.argsort([-L for L in Ls], kind="stable")
+        tones = [0] * len(Ls)
+        for k, i in enumerate(order):
+            tones[int(i)] = k
+        return ladder, tones
+    values = list(LADDERS["reference"].values(6))
+    k = int(np.argmin([abs(v - Ls[0]) for v in values]))
+    values[k] = round(min(99.9, max(0.5, Ls[0])), 3)
+    for j in range(k + 1, 6):
+        values[j] = max(0.1, min(values[j], values[j - 1] - 0.5))
+    for j in range(k - 1, -1, -1):
+        values[j] = max(values[j], min(99.95, values[j + 1] + 0.01))
+    return tuple(values), [k]
+
+
+def _test_size(samples: list[Sample]) -> int:
+    """The largest power of two that fits in every sample."""
+    return 1 << (min(min(s.luminance.shape) for s in samples).bit_length() - 1)
+
+
+def generated_tones(fit: FitResult, seed: int = 0) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Per sample: the tone `FitResult.config` generates at its L* (luminance) and the sample's
+    luminance cropped to the same size."""
+    return _tones_of(fit.config(seed), fit.samples, fit.tones())
+
+
+def default_tones(samples: list[Sample], seed: int = 0) -> list[tuple[np.ndarray, np.ndarray]]:
+    """The same with the default style and schedule, on the same ladder and size."""
+    from tamkit.generate.config import TamConfig
+
+    ladder, tones = _test_ladder([s.L for s in samples])
+    return _tones_of(TamConfig(size=_test_size(samples), ladder=ladder, seed=seed), samples, tones)
+
+
+def _tones_of(config, samples: list[Sample], tones: list[int]) -> list[tuple[np.ndarray, np.ndarray]]:
+    from tamkit.colour import srgb_to_linear
+    from tamkit.generate.builder import build_tam
+
+    tam = build_tam(config)
+    n = config.size
+    return [
+        (srgb_to_linear(tam.tones[k].levels[0].image / 255.0), s.luminance[:n, :n])
+        for s, k in zip(samples, tones, strict=True)
+    ]
+
+
+#: Where strokes merge (not `SEPARATE_INK`), the width estimate follows the merging more than the
+#: width: the calibration keeps the width within this factor of the first guess there.
+MERGED_WIDTH_FACTOR = 1.25
+
+
+def _width_held(style: StrokeStyle, first: StrokeStyle, e: dict[str, float]) -> StrokeStyle:
+    if e["separate"]:
+        return style
+    lo, hi = first.width / MERGED_WIDTH_FACTOR, first.width * MERGED_WIDTH_FACTOR
+    return dataclasses.replace(style, width=min(max(style.width, lo), hi))
+
+
+def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
+    """Estimate a style from samples (one, or a drawn set: one per tone, each its own style).
+
+    A first guess from each sample's estimates, then ``rounds`` of calibration: the fitted set is
+    generated at the samples' size and L*, each tone is estimated as its sample was (along the
+    sample's main family), and each style is corrected by what its estimates missed by
+    (`corrected`); the round whose tones match best (`mismatch`) is kept.
+    """
     if not samples:
         raise InputError("fit needs at least one sample")
     estimates = [estimate(s) for s in samples]
-    n = min(min(s.luminance.shape) for s in samples)
-    style = style_from(estimates, n, min(s.L for s in samples))
-    lightest = estimates[int(np.argmax([s.L for s in samples]))]
-    return FitResult(style, float(lightest["angle"]), float(lightest["cross"]), list(samples), estimates)
-
-
-def tone_like(sample: Sample, style: StrokeStyle | str = "pencil", angle: float = 0.0, cross: float = 90.0):
-    """A generated tone at the sample's L* and size (the largest power of two that fits in it):
-    the reference ladder with its nearest tone moved to that L* (its neighbours kept darkening),
-    built with the style; returns ``(luminance, the sample's luminance cropped to the same size)``."""
-    from tamkit.colour import srgb_to_linear
-    from tamkit.generate.builder import build_tam
-    from tamkit.generate.config import TamConfig
-    from tamkit.generate.ladders import LADDERS
-
-    size = 1 << (min(sample.luminance.shape).bit_length() - 1)
-    ladder = list(LADDERS["reference"].values(6))
-    k = int(np.argmin([abs(v - sample.L) for v in ladder]))
-    ladder[k] = round(min(99.9, max(0.5, sample.L)), 3)
-    for j in range(k + 1, 6):
-        ladder[j] = max(0.1, min(ladder[j], ladder[j - 1] - 0.5))
-    for j in range(k - 1, -1, -1):
-        ladder[j] = max(ladder[j], min(99.95, ladder[j + 1] + 0.01))
-    tam = build_tam(TamConfig(size=size, ladder=ladder, style=style, angle=angle, cross=cross))
-    return srgb_to_linear(tam.tones[k].levels[0].image / 255.0), sample.luminance[:size, :size]
+    n = _test_size(samples)
+    Ls = [s.L for s in samples]
+    lightest = estimates[int(np.argmax(Ls))]
+    cross, layer_from = _crossing(estimates, Ls)
+    styles = [first_guess(e, min(s.luminance.shape), s.L) for e, s in zip(estimates, samples, strict=True)]
+    if len(samples) > 1:  # the paper is one sheet under every tone
+        styles = [dataclasses.replace(st, grain=styles[int(np.argmax(Ls))].grain) for st in styles]
+    firsts = list(styles)
+    angle = float(lightest["angle"])
+    best: tuple[float, list[StrokeStyle]] | None = None
+    history = []
+    for r in range(rounds + 1):
+        fit = FitResult(styles, angle, cross, layer_from, list(samples), estimates)
+        results = [
+            estimate(Sample(s.name, lum, (1.0, 1.0, 1.0), s.L), direction=e["angle"])
+            for (lum, _), s, e in zip(generated_tones(fit), samples, estimates, strict=True)
+        ]
+        # the sample's own estimates at the size compared
+        total = float(np.mean([mismatch(e, g) for e, g in zip(estimates, results, strict=True)]))
+        history.append(total)
+        if best is None or total < best[0]:
+            best = (total, fit.styles)
+        if r == rounds:
+            break
+        styles = [
+            _width_held(corrected(st, e, g, n, s.L), first, e)
+            for st, first, e, g, s in zip(styles, firsts, estimates, results, samples, strict=True)
+        ]
+        if len(samples) > 1:
+            grain = float(np.mean([st.grain for st in styles]))
+            styles = [dataclasses.replace(st, grain=grain) for st in styles]
+    return FitResult(best[1], angle, cross, layer_from, list(samples), estimates, history)

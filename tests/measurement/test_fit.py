@@ -47,15 +47,52 @@ def test_patches_are_found_where_the_strokes_are_drawn_in_patches():
 @pytest.mark.skipif(not SHARED.is_dir(), reason="the hand-drawn samples are in ../shared")
 @pytest.mark.parametrize("name", ["hatch4.png", "hatch5.png", "sloppy1.png", "sloppy2.png"])
 def test_a_fit_is_at_least_twice_as_close_to_a_drawn_sample_as_the_default(name):
-    from tamkit.measurement.fit import tone_like
+    from tamkit.measurement.fit import default_tones, generated_tones
     from tamkit.measurement.style import style_distance, style_stats
 
     sample = read_sample(SHARED / name)
     fit = fit_samples([sample])
-    fitted, crop = tone_like(sample, fit.style, fit.angle, fit.cross)
-    default, _ = tone_like(sample)
+    [(fitted, crop)], [(default, _)] = generated_tones(fit, seed=1), default_tones([sample], seed=1)
     target = style_stats(crop)
     assert 2 * style_distance(target, style_stats(fitted)).total <= style_distance(target, style_stats(default)).total
+
+
+def test_the_estimate_reads_bend_and_waves_and_the_calibration_recovers_a_bent_style():
+    straight = estimate(drawn(StrokeStyle(curvature=0.0, waviness=0.0), tone=0))
+    bent = estimate(drawn(StrokeStyle(curvature=0.15, waviness=0.0), tone=0))
+    wavy = estimate(drawn(StrokeStyle(curvature=0.0, waviness=0.06, wave_cycles=3.0), tone=0))
+    assert bent["separate"] and bent["curvature"] > 2 * straight["curvature"] + 0.005
+    assert wavy["waviness"] > 1.5 * straight["waviness"] + 0.002
+    fit = fit_samples([drawn(StrokeStyle(curvature=0.15), tone=0)])
+    assert fit.style.curvature > 0.06 and fit.mismatches[0] >= min(fit.mismatches)
+
+
+def test_a_drawn_set_fits_per_tone_styles_and_its_crossing_tone(run_cli, tmp_path):
+    # a set drawn with thin ink in its light tones and wide strokes, crossed, in its dark ones
+    light, dark = StrokeStyle(width=1.2, darkness=0.95), StrokeStyle(width=3.5, darkness=0.95)
+    cfg = TamConfig(
+        size=256,
+        ladder=[88, 75, 60, 45],
+        seed=2,
+        layer_from=[60.5],
+        tone_strokes=[(88, light), (75, light), (60, dark), (45, dark)],
+    )
+    tam = build_tam(cfg)
+    paths = []
+    for k, tone in enumerate(tam.tones):
+        paths.append(tmp_path / f"t{k}.png")
+        write_png(paths[-1], tone.levels[0].image)
+    out = tmp_path / "set.toml"
+    r = run_cli("fit", *paths, "--out", out)
+    assert r.code == 0, r.err
+    values = read_toml(out)
+    widths = {e["L"]: e.get("width", values["stroke"]["width"]) for e in values["tone_stroke"]}
+    # each tone measures its own strokes and the lighter tones' under them: the darkest tone's new
+    # strokes are read as clearly wider than the lightest's (not yet their 2.9× ratio)
+    assert len(widths) == 4 and widths[45.0] > 1.5 * widths[88.0], widths
+    assert 45.0 < values["layer_from"][0] <= 61.0  # the crossing starts at the set's third tone
+    g = run_cli("generate", "--config", out, "--out", tmp_path / "g", "--size", "64", "-q", "--tones", "8")
+    assert g.code == 0, g.err
 
 
 def test_the_settings_file_generates_with_any_ladder_and_tones(run_cli, tmp_path):
