@@ -95,22 +95,15 @@ def _families(angle: np.ndarray, weight: np.ndarray) -> list[float]:
     return fams
 
 
-def _turned(image: np.ndarray, direction: float, nearest: bool) -> np.ndarray:
-    """The image turned (OpenCV) so that strokes at ``direction`` run along its rows, start left."""
-    import cv2
-
-    h, w = image.shape
-    turn = cv2.getRotationMatrix2D((w / 2, h / 2), direction, 1.0)  # counter-clockwise on screen
-    flags = cv2.INTER_NEAREST if nearest else cv2.INTER_LINEAR
-    return cv2.warpAffine(image, turn, (w, h), flags=flags, borderValue=0 if nearest else 1.0)
-
-
 def _runs(ink: np.ndarray, direction: float) -> dict[str, float]:
     """Stroke length: the ink turned so the main family runs along the rows, and the runs of ink
     along them (crossing strokes are ink too, so they do not cut a stroke short, as they cut its
     detected segments); the 40th and 90th percentiles, weighted by length (px)."""
+    import cv2
+
     h, w = ink.shape
-    rows = _turned(ink.astype(np.uint8), direction, True) > 0
+    turn = cv2.getRotationMatrix2D((w / 2, h / 2), direction, 1.0)  # counter-clockwise on screen
+    rows = cv2.warpAffine(ink.astype(np.uint8), turn, (w, h), flags=cv2.INTER_NEAREST, borderValue=0) > 0
     # only the middle of the turned image, where no corner of the original was cut away
     runs = []
     for row in rows[int(0.15 * h) : int(0.85 * h), int(0.15 * w) : int(0.85 * w)]:
@@ -577,7 +570,6 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
             estimate(Sample(s.name, lum, (1.0, 1.0, 1.0), s.L), direction=e["angle"])
             for (lum, _), s, e in zip(generated_tones(fit), samples, estimates, strict=True)
         ]
-        # the sample's own estimates at the size compared
         total = float(np.mean([mismatch(e, g) for e, g in zip(estimates, results, strict=True)]))
         history.append(total)
         if best is None or total < best[0]:
