@@ -420,6 +420,7 @@ def fit(samples: tuple[Path, ...], out: Path, force: bool, quiet: bool) -> None:
     keys = (
         "angle",
         "cross",
+        "second_share",
         "angle_jitter",
         "length_min",
         "length_max",
@@ -427,6 +428,7 @@ def fit(samples: tuple[Path, ...], out: Path, force: bool, quiet: bool) -> None:
         "width_jitter",
         "darkness",
         "darkness_jitter",
+        "core_spread",
         "curvature",
         "waviness",
         "pressure",

@@ -1,12 +1,14 @@
 """`tamkit fit`: estimate a stroke style from drawn or scanned samples.
 
 The estimator reads a sample (luminance relative to its paper, `tamkit.measurement.samples`)
-with its own tools, none shared with the style distance that judges it
-(`tamkit.measurement.style`):
+with its own code; the style distance that judges it (`tamkit.measurement.style`) measures the
+images with code of its own and never sees the parameters:
 
 - **stroke families**: OpenCV's line segment detector; segment angles weighted by length, the
   strongest direction, and a second one (a crossing family) when it holds at least 35 % of the
-  first's weight 30° or more away; the spread around them;
+  first's weight 30° or more away; the spread around them. A sparser crossing family (thin
+  strokes under a denser family give few segments of their own) from the structure tensor
+  (`_tensor_second`), and the crossing family's share of the two (``second_share``);
 - **patches**: the same per block of a 4 × 4 grid — when blocks turn against each other by
   more than they spread inside, the sample is drawn in patches: their size and turn;
 - **length**: the runs of ink along the main family (the image turned by OpenCV; crossings do
@@ -15,7 +17,8 @@ with its own tools, none shared with the style distance that judges it
   method, scikit-image: strokes darker than the paper around them), its skeleton and OpenCV's
   distance transform: the ink's area over the skeleton's length is the width, the spread of twice
   the distance at the skeleton the jitter;
-  the luminance on the skeleton gives the ink's darkness and its variation;
+  the luminance on the skeleton gives the ink's darkness and its variation (``core_spread``:
+  the variation in code values);
 - **many strokes**: when the ink would take more than 6,000 strokes of that size, ``batch``.
 
 The rule for darker tones: the sample's main family is the direction schedule's hatching
@@ -33,6 +36,7 @@ from typing import Any
 
 import numpy as np
 
+from tamkit.colour import linear_to_srgb, srgb_to_linear
 from tamkit.errors import InputError
 from tamkit.generate.styles import StrokeStyle
 from tamkit.measurement.samples import Sample
@@ -42,6 +46,10 @@ _BINS = 36
 #: A second family needs this share of the first's weight, this far from it.
 SECOND_FAMILY_SHARE = 0.35
 SECOND_FAMILY_GAP = 30.0
+#: The structure tensor's integration scale (px) and the share of its weight that makes a second
+#: family (`_tensor_second`).
+TENSOR_SIGMA = 3.0
+TENSOR_SECOND_SHARE = 0.03
 #: Below this share of ink, strokes are apart enough to read their bend and waves.
 SEPARATE_INK = 0.45
 #: ... and when at least this share of the skeleton is in long simple pieces (few crossings).
@@ -93,6 +101,54 @@ def _families(angle: np.ndarray, weight: np.ndarray) -> list[float]:
             near2 = np.abs(_circ_diff(angle, c2)) < 15
             fams.append(_circ_mean(angle[near2], weight[near2]) if near2.any() else c2)
     return fams
+
+
+def _tensor_orientation(lum: np.ndarray) -> np.ndarray:
+    """The stroke directions of the structure tensor (OpenCV's Sobel gradients, their products
+    smoothed over `TENSOR_SIGMA` px): a histogram over `_BINS` bins of [0, 180), weighted by
+    λ1 − λ2 (energy times coherence), summing to 1."""
+    import cv2
+
+    f = lum.astype(np.float32)
+    gx = cv2.Sobel(f, cv2.CV_32F, 1, 0, ksize=3, borderType=cv2.BORDER_REFLECT)
+    gy = cv2.Sobel(f, cv2.CV_32F, 0, 1, ksize=3, borderType=cv2.BORDER_REFLECT)
+    jxx, jyy, jxy = (cv2.GaussianBlur(g, (0, 0), TENSOR_SIGMA) for g in (gx * gx, gy * gy, gx * gy))
+    stroke = (0.5 * np.degrees(np.arctan2(2 * jxy, jxx - jyy)) + 90.0) % 180.0
+    hist, _ = np.histogram(stroke, bins=_BINS, range=(0, 180), weights=np.sqrt((jxx - jyy) ** 2 + 4 * jxy**2))
+    total = float(hist.sum())
+    return hist / total if total > 0 else np.full(_BINS, 1.0 / _BINS)
+
+
+def _tensor_second(hist: np.ndarray, main: float) -> float | None:
+    """A second family the structure tensor sees and the segments may miss (thin or faint strokes
+    under a denser family give few segments of their own): the strongest direction at least
+    `SECOND_FAMILY_GAP` from ``main`` holding `TENSOR_SECOND_SHARE` of the weight within ±15°,
+    with a valley (under half its height) between it and ``main``: a family of its own, not the
+    main one's spread. Its direction (degrees), or None."""
+    centres = (np.arange(_BINS) + 0.5) * 180 / _BINS
+    smooth = (hist + np.roll(hist, 1) + np.roll(hist, -1)) / 3
+    off = _circ_diff(centres, main)
+    far = np.abs(off) >= SECOND_FAMILY_GAP
+    second = int(np.argmax(np.where(far, smooth, -1.0)))
+    c2 = float(centres[second])
+    if hist[np.abs(_circ_diff(centres, c2)) <= 15].sum() < TENSOR_SECOND_SHARE:
+        return None
+    # the bins between the two directions, along the shorter way round
+    step = 1 if off[second] > 0 else -1
+    first = int(np.argmin(np.abs(off)))
+    between = [(first + step * k) % _BINS for k in range(1, (second - first) * step % _BINS)]
+    if not between or smooth[between].min() >= 0.5 * smooth[second]:
+        return None
+    near = np.abs(_circ_diff(centres, c2)) < 15
+    return _circ_mean(centres[near], hist[near])
+
+
+def _second_share(hist: np.ndarray, main: float, second: float) -> float:
+    """The second family's share of the two families' structure-tensor weight (each within ±15°)."""
+    centres = (np.arange(_BINS) + 0.5) * 180 / _BINS
+    a = float(hist[np.abs(_circ_diff(centres, main)) <= 15].sum())
+    b = float(hist[np.abs(_circ_diff(centres, second)) <= 15].sum())
+    return b / max(a + b, 1e-9)
 
 
 def _runs(ink: np.ndarray, direction: float) -> dict[str, float]:
@@ -217,6 +273,11 @@ def estimate(sample: Sample, direction: float | None = None) -> dict[str, float]
     if len(angle) < 8:
         raise InputError(f"{sample.name}: no strokes found (fewer than 8 line segments)")
     fams = _families(angle, length)
+    tensor = _tensor_orientation(lum)
+    if len(fams) == 1:
+        second = _tensor_second(tensor, fams[0])
+        if second is not None:
+            fams.append(second)
     dist_to_family = np.min([np.abs(_circ_diff(angle, f)) for f in fams], axis=0)
     mine = dist_to_family < 25
     spread = float(np.sqrt(np.average(dist_to_family[mine] ** 2, weights=length[mine]))) if mine.any() else 0.0
@@ -257,6 +318,7 @@ def estimate(sample: Sample, direction: float | None = None) -> dict[str, float]
         "families": len(fams),
         "angle": fams[0],
         "cross": float(_circ_diff(fams[1], fams[0])) if len(fams) > 1 else 90.0,
+        "second_share": _second_share(tensor, fams[0], fams[1]) if len(fams) > 1 else 0.0,
         "angle_jitter": spread,
         "length_min": runs["length_q40"] / n,
         "length_max": runs["length_q90"] / n,
@@ -264,6 +326,8 @@ def estimate(sample: Sample, direction: float | None = None) -> dict[str, float]
         "width_jitter": float(np.subtract(*np.percentile(w, [75, 25]))) / max(2 * width, 1e-6),
         "darkness": float(np.percentile(core, 75)),
         "darkness_jitter": float(np.subtract(*np.percentile(core, [75, 25]))) / 2,
+        # the same spread in code values, where dark ink's variation shows
+        "core_spread": float(np.subtract(*np.percentile(255.0 * linear_to_srgb(1.0 - core), [75, 25]))),
         **pieces,
         # strokes apart enough for their skeleton to follow them (denser ink merges them, and
         # the pieces' bends are then the gaps' shapes): bend and waves are only read from these
@@ -289,8 +353,8 @@ CALIBRATION: dict[str, tuple[str, float, float]] = {
     "length_min": ("ratio", 1.0, 1.6),
     "length_max": ("ratio", 1.0, 1.6),
     "angle_jitter": ("step", 1.0, 5.0),
-    "darkness": ("step", 1.0, 0.15),
-    "darkness_jitter": ("step", 1.0, 0.1),
+    "darkness": ("code", 1.0, 40.0),
+    "darkness_jitter": ("spread", 1.0, 0.1),
     "curvature": ("step", 5.0, 0.05),
     "waviness": ("step", 5.0, 0.02),
     "grain": ("step", 20.0, 0.25),
@@ -300,30 +364,46 @@ TOLERANCE = {
     "length_min": 0.15,
     "length_max": 0.15,
     "angle_jitter": 1.5,
-    "darkness": 0.03,
-    "darkness_jitter": 0.02,
+    "darkness": 4.0,  # code values of the ink's luminance
+    "darkness_jitter": 4.0,  # code values: the ink's spread (``core_spread``)
     "curvature": 0.005,
     "waviness": 0.003,
     "grain": 0.01,
 }
+#: How close the crossing family's share of a generated tone must come to its sample's.
+SHARE_TOLERANCE = 0.05
 #: Rounds of generate, measure, correct after the first guess, and the share of each correction
 #: taken (the estimates of a generated tone are noisy: a full step overshoots).
 ROUNDS = 4
 DAMPING = 0.7
 
 
+def _ink_code(darkness: float) -> float:
+    """The code value (0 to 255) of ink of this darkness on white paper."""
+    return 255.0 * float(linear_to_srgb(min(max(1.0 - darkness, 0.0), 1.0)))
+
+
+#: A parameter's share of the mismatch is at most this (5 tolerances): one the style can't reach
+#: (ink darker than black, spread under none) does not decide which round is kept.
+MISMATCH_CAP = 25.0
+
+
 def mismatch(sample: dict[str, float], result: dict[str, float]) -> float:
     """How far a generated tone's estimates are from its sample's: the squared differences in
-    `TOLERANCE` units, summed (the calibration's own measure, not the style distance)."""
+    `TOLERANCE` units, each at most `MISMATCH_CAP`, summed (the calibration's own measure, not the style distance)."""
     total = 0.0
     for key, tol in TOLERANCE.items():
         if (key in SHAPE_KEYS and not sample["separate"]) or (key == "grain" and sample["grain"] < GRAINY):
             continue
         if CALIBRATION[key][0] == "ratio":
             d = math.log(max(result[key], 1e-6) / max(sample[key], 1e-6))
+        elif CALIBRATION[key][0] == "code":
+            d = _ink_code(result[key]) - _ink_code(sample[key])
+        elif CALIBRATION[key][0] == "spread":
+            d = result["core_spread"] - sample["core_spread"]
         else:
             d = result[key] - sample[key]
-        total += (d / tol) ** 2
+        total += min((d / tol) ** 2, MISMATCH_CAP)
     return total
 
 
@@ -377,6 +457,13 @@ def corrected(style: StrokeStyle, sample: dict[str, float], result: dict[str, fl
         if how == "ratio":
             r = (max(sample[key], 1e-6) / max(result[key], 1e-6)) ** (slope * DAMPING)
             v *= min(max(r, 1.0 / limit), limit)
+        elif how == "spread":  # the ink's spread in code values, through the codes' slope at its darkness
+            slope_codes = max(abs(_ink_code(style.darkness - 0.005) - _ink_code(style.darkness + 0.005)) / 0.01, 1.0)
+            step = DAMPING * slope * (sample["core_spread"] - result["core_spread"]) / slope_codes
+            v += min(max(step, -limit), limit)
+        elif how == "code":  # dark ink's differences show in code values, not in luminance
+            step = min(max(DAMPING * slope * (_ink_code(sample[key]) - _ink_code(result[key])), -limit), limit)
+            v = 1.0 - float(srgb_to_linear(min(max(_ink_code(v) + step, 0.0), 255.0) / 255.0))
         else:
             v += min(max(DAMPING * slope * (sample[key] - result[key]), -limit), limit)
         values[key] = _clip(v, key)
@@ -542,13 +629,21 @@ def _width_held(style: StrokeStyle, first: StrokeStyle, e: dict[str, float]) -> 
     return dataclasses.replace(style, width=min(max(style.width, lo), hi))
 
 
+def _crossing_start(ladder: tuple[float, ...], tone: int, start: int, L: float) -> float:
+    """``layer_from``'s crossing entry that starts the crossing at ``start`` of a test ladder (the
+    sample's ``tone``: just lighter than the sample; lighter: midway to the tone before)."""
+    return round(L + 0.05, 2) if start >= tone else round(0.5 * (ladder[start] + ladder[start - 1]), 2)
+
+
 def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
     """Estimate a style from samples (one, or a drawn set: one per tone, each its own style).
 
     A first guess from each sample's estimates, then ``rounds`` of calibration: the fitted set is
     generated at the samples' size and L*, each tone is estimated as its sample was (along the
     sample's main family), and each style is corrected by what its estimates missed by
-    (`corrected`); the round whose tones match best (`mismatch`) is kept.
+    (`corrected`); the round whose tones match best (`mismatch`) is kept. One sample with two
+    families: the crossing layer starts at the sample's tone, and a tone lighter each round while
+    the generated tone shows less of the crossing family than the sample (`SHARE_TOLERANCE`).
     """
     if not samples:
         raise InputError("fit needs at least one sample")
@@ -562,18 +657,27 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
         styles = [dataclasses.replace(st, grain=styles[int(np.argmax(Ls))].grain) for st in styles]
     firsts = list(styles)
     angle = float(lightest["angle"])
-    best: tuple[float, list[StrokeStyle]] | None = None
+    # one crossed sample: where its crossing layer starts is calibrated too
+    ladder, (tone,) = _test_ladder(Ls) if len(samples) == 1 else ((), (0,))
+    crossed = len(samples) == 1 and estimates[0]["families"] > 1
+    start = tone
+    best: tuple[float, list[StrokeStyle], tuple[float, ...]] | None = None
     history = []
     for r in range(rounds + 1):
         fit = FitResult(styles, angle, cross, layer_from, list(samples), estimates)
+        tones = generated_tones(fit)
         results = [
             estimate(Sample(s.name, lum, (1.0, 1.0, 1.0), s.L), direction=e["angle"])
-            for (lum, _), s, e in zip(generated_tones(fit), samples, estimates, strict=True)
+            for (lum, _), s, e in zip(tones, samples, estimates, strict=True)
         ]
         total = float(np.mean([mismatch(e, g) for e, g in zip(estimates, results, strict=True)]))
+        if crossed:
+            e = estimates[0]
+            share = _second_share(_tensor_orientation(tones[0][0]), e["angle"], e["angle"] + e["cross"])
+            total += ((share - e["second_share"]) / SHARE_TOLERANCE) ** 2
         history.append(total)
         if best is None or total < best[0]:
-            best = (total, fit.styles)
+            best = (total, fit.styles, layer_from)
         if r == rounds:
             break
         styles = [
@@ -583,4 +687,7 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
         if len(samples) > 1:
             grain = float(np.mean([st.grain for st in styles]))
             styles = [dataclasses.replace(st, grain=grain) for st in styles]
-    return FitResult(best[1], angle, cross, layer_from, list(samples), estimates, history)
+        if crossed and share < estimates[0]["second_share"] - SHARE_TOLERANCE and start > 1:
+            start -= 1
+            layer_from = (_crossing_start(ladder, tone, start, Ls[0]), *layer_from[1:])
+    return FitResult(best[1], angle, cross, best[2], list(samples), estimates, history)

@@ -1,6 +1,7 @@
 """`tamkit fit`: estimates recover the style a tone was drawn with; fits are closer to drawn samples
 than the default style; bad samples are one line, exit 2, nothing written."""
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -16,6 +17,7 @@ from tamkit.measurement.fit import estimate, fit_samples
 from tamkit.measurement.samples import Sample, read_sample
 
 SHARED = Path(__file__).resolve().parents[3] / "shared" / "reference" / "jot-lib-hatching"
+REFERENCE = SHARED.parent / "unity-book-hatch"
 
 
 def drawn(style, angle=0.0, tone=2, size=256) -> Sample:
@@ -45,12 +47,17 @@ def test_patches_are_found_where_the_strokes_are_drawn_in_patches():
 
 
 @pytest.mark.skipif(not SHARED.is_dir(), reason="the hand-drawn samples are in ../shared")
-@pytest.mark.parametrize("name", ["hatch4.png", "hatch5.png", "sloppy1.png", "sloppy2.png"])
-def test_a_fit_is_at_least_twice_as_close_to_a_drawn_sample_as_the_default(name):
+@pytest.mark.parametrize(
+    "path",
+    [SHARED / f"{name}.png" for name in ("hatch4", "hatch5", "sloppy1", "sloppy2")]
+    + [REFERENCE / f"hatch_{k}.jpg" for k in range(6)],
+    ids=lambda p: p.name,
+)
+def test_a_fit_is_at_least_twice_as_close_to_a_drawn_sample_as_the_default(path):
     from tamkit.measurement.fit import default_tones, generated_tones
     from tamkit.measurement.style import style_distance, style_stats
 
-    sample = read_sample(SHARED / name)
+    sample = read_sample(path)
     fit = fit_samples([sample])
     [(fitted, crop)], [(default, _)] = generated_tones(fit, seed=1), default_tones([sample], seed=1)
     target = style_stats(crop)
@@ -65,6 +72,59 @@ def test_the_estimate_reads_bend_and_waves_and_the_calibration_recovers_a_bent_s
     assert wavy["waviness"] > 1.5 * straight["waviness"] + 0.002
     fit = fit_samples([drawn(StrokeStyle(curvature=0.15), tone=0)])
     assert fit.style.curvature > 0.06 and fit.mismatches[0] >= min(fit.mismatches)
+
+
+def _hatched(crossing_every: int | None, seed: int = 1) -> Sample:
+    """Broken horizontal strokes, 2 px every 5 rows, over vertical ones 2 px wide every
+    ``crossing_every`` columns (a sparser crossing family, mostly hidden under the first)."""
+    rng = np.random.default_rng(seed)
+    img = np.ones((256, 256))
+    if crossing_every:
+        for x in range(3, 256, crossing_every):
+            img[:, x : x + 2] = 0.05
+    for y in range(0, 256, 5):
+        x = int(rng.integers(0, 40))
+        while x < 256:
+            n = int(rng.integers(40, 120))
+            img[y : y + 2, x : x + n] = 0.05
+            x += n + int(rng.integers(8, 30))
+    return Sample("hatched", img, (1.0, 1.0, 1.0), 50.0)
+
+
+def test_a_sparse_crossing_family_under_a_denser_one_is_found_and_a_spread_one_is_not():
+    import cv2
+
+    crossed = estimate(_hatched(24))
+    assert crossed["families"] == 2 and abs(abs(crossed["cross"]) - 90) < 5
+    assert 0.01 < crossed["second_share"] < 0.2  # the vertical family is the smaller one
+    assert estimate(_hatched(None))["families"] == 1
+    # one family, its strokes spread ±20°: not two
+    rng = np.random.default_rng(0)
+    img = np.ones((256, 256), np.float32)
+    for _ in range(300):
+        a, (cx, cy) = math.radians(rng.uniform(-20, 20)), rng.uniform(0, 256, 2)
+        dx, dy = 40 * math.cos(a), 40 * math.sin(a)
+        cv2.line(img, (int(cx - dx), int(cy - dy)), (int(cx + dx), int(cy + dy)), 0.05, 2, cv2.LINE_AA)
+    assert estimate(Sample("spread", img.astype(np.float64), (1.0, 1.0, 1.0), 50.0))["families"] == 1
+
+
+def _generated(tone: int, **values) -> Sample:
+    tam = build_tam(TamConfig(size=256, seed=4, **values))
+    lum = srgb_to_linear(tam.tones[tone].levels[0].image / 255.0)
+    return Sample("generated", lum, (1.0, 1.0, 1.0), tam.tones[tone].target_L)
+
+
+def test_the_crossing_starts_as_much_lighter_than_the_sample_as_its_share_of_crossing_ink_says():
+    early = _generated(3, layer_from=[85.0])  # crossed from tone 1: much of tone 3 is crossing
+    assert fit_samples([early]).layer_from[0] > early.L + 10
+    own = _generated(3)  # the default schedule: the crossing starts at tone 3 itself
+    assert own.L < fit_samples([own]).layer_from[0] < own.L + 1
+
+
+@pytest.mark.parametrize("darkness", [0.7, 0.9])
+def test_the_calibration_recovers_the_ink_darkness(darkness):
+    fitted = fit_samples([_generated(1, style=StrokeStyle(darkness=darkness, darkness_jitter=0.05))]).style
+    assert abs(fitted.darkness - darkness) < 0.03
 
 
 def test_a_drawn_set_fits_per_tone_styles_and_its_crossing_tone(run_cli, tmp_path):
