@@ -102,7 +102,12 @@ def sample_strokes(
     u = rng.random((count, 10))
     s = np.zeros((count, len(STROKE_COLUMNS)))
     dirs = np.radians(np.asarray(directions_deg, dtype=np.float64))
-    pick = np.minimum((u[:, 0] * len(dirs)).astype(np.int64), len(dirs) - 1)
+    if len(dirs) > 1 and style.cross_weight != 1.0:  # the later layers weighted against the first
+        weights = np.r_[1.0, np.full(len(dirs) - 1, style.cross_weight)]
+        cum = np.cumsum(weights) / weights.sum()
+        pick = np.minimum(np.searchsorted(cum, u[:, 0], side="right"), len(dirs) - 1)
+    else:
+        pick = np.minimum((u[:, 0] * len(dirs)).astype(np.int64), len(dirs) - 1)
     s[:, _COL["cx"]] = u[:, 1]
     s[:, _COL["cy"]] = u[:, 2]
     s[:, _COL["angle"]] = dirs[pick] + np.radians(style.angle_jitter) * (2 * u[:, 3] - 1)

@@ -36,6 +36,7 @@ RANGES: dict[str, tuple[float, float]] = {
     "grain_scale": (0.5, 16.0),
     "patch_size": (0.0, 0.5),
     "patch_spread": (0.0, 90.0),
+    "cross_weight": (0.0, 100.0),
     "batch": (1, 64),
 }
 
@@ -102,6 +103,13 @@ class StrokeStyle:
         angle, offset from the family's by up to ±``patch_spread`` degrees.
     patch_spread : float
         Largest turn of a patch from its family's direction, degrees.
+    cross_weight : float
+        Where a tone draws its new strokes from several direction layers (the schedule's
+        crossing and diagonal layers, once open), each later layer's weight against the first's
+        in the candidates: 1 draws them evenly, 0 only the first (the hatching direction), 9 nine
+        crossing candidates to one hatching candidate. The best of each round is kept, so the
+        kept strokes' mix follows but is not the same. The first tone of a layer draws that layer
+        alone either way.
     batch : int
         Strokes taken from each round of candidates, best first, 1 to 64 (1 = one per round, as
         Praun et al.). Styles of many small strokes (stipple, sketchy patches) draw several per
@@ -139,6 +147,7 @@ class StrokeStyle:
     grain_scale: float = 1.5
     patch_size: float = 0.0
     patch_spread: float = 0.0
+    cross_weight: float = 1.0
     batch: int = 1
 
     def __post_init__(self) -> None:

@@ -2,6 +2,7 @@
 
 import dataclasses
 
+import numpy as np
 import pytest
 
 from tamkit.errors import SettingError
@@ -92,6 +93,43 @@ def test_per_tone_styles_draw_each_tones_new_strokes_and_still_nest():
     for k in range(4):
         drawn = tam.strokes[tam.strokes[:, tone] == k, width]
         assert len(drawn) and (drawn == (1.0 if k < 2 else 4.0)).all(), k
+        for j, lv in enumerate(tam.tones[k].levels):
+            assert abs(measure_tone(lv.image).L - cfg.ladder[k]) <= 0.5, (k, j)
+            if k:
+                assert (lv.image <= tam.tones[k - 1].levels[j].image).all(), (k, j)
+
+
+def test_cross_weight_sets_each_tones_mix_of_direction_layers_and_still_nests():
+    from tamkit.colour import measure_tone
+    from tamkit.generate.builder import build_tam
+    from tamkit.generate.config import TamConfig
+    from tamkit.generate.strokes import STROKE_COLUMNS
+
+    # four tones on two layers: 0° alone, then 0° and 90° together; the darker two tones' mix
+    # comes from their own [[tone_stroke]] entry
+    def crossing_share(weights: dict[float, float]) -> tuple[list[float], TamConfig, object]:
+        cfg = TamConfig(
+            size=64,
+            seed=5,
+            ladder=[85, 70, 55, 40],
+            directions=[[0.0], [0.0, 90.0], [0.0, 90.0], [0.0, 90.0]],
+            tone_strokes=[{"L": L, "cross_weight": w} for L, w in weights.items()],
+        )
+        tam = build_tam(cfg)
+        angle, tone = STROKE_COLUMNS.index("angle"), STROKE_COLUMNS.index("tone")
+        shares = []
+        for k in (1, 2, 3):
+            a = np.degrees(tam.strokes[tam.strokes[:, tone] == k, angle]) % 180
+            shares.append(float(np.mean(np.abs(a - 90) < 30)))
+        return shares, cfg, tam
+
+    (even1, even2, even3), _, _ = crossing_share({85: 1.0})
+    (none1, many2, many3), cfg, tam = crossing_share({70: 0.0, 55: 9.0})
+    assert none1 == 0.0 < even1  # weight 0: the first layer only
+    # weight 9: nine crossing candidates to one (the best of each round is kept, so weight 1 is not
+    # half and half: there, more of the kept strokes are the first layer's)
+    assert many2 > max(0.75, even2 + 0.3) and many3 > max(0.75, even3 + 0.3)
+    for k in range(4):
         for j, lv in enumerate(tam.tones[k].levels):
             assert abs(measure_tone(lv.image).L - cfg.ladder[k]) <= 0.5, (k, j)
             if k:
