@@ -24,7 +24,8 @@ images with code of its own and never sees the parameters:
 The rule for darker tones: the sample's main family is the direction schedule's hatching
 direction (``angle``), its second family, if any, the crossing one (``cross``, else 90°); the
 schedule is then the default one — tones up to the sample's use its families, darker tones add
-the crossing family and the diagonal layers (`tamkit.generate.config.default_directions`).
+the crossing family and the diagonal layers (`tamkit.generate.config.default_directions`), with
+the layers' starts (``layer_from``) from the samples (`_crossing`, `fit_samples`).
 """
 
 from __future__ import annotations
@@ -59,6 +60,9 @@ SHAPE_KEYS = ("curvature", "waviness")
 #: A sample's grain estimate under this is smooth ink (a scan's noise and JPEG's blocks read
 #: about 0.02 to 0.03 there): no paper grain is fitted.
 GRAINY = 0.04
+#: A drawn set's sample with a family this far (degrees) from both the hatching and the crossing
+#: family opens the diagonal layer.
+DIAGONAL_GAP = 20.0
 #: Over this many strokes, a fitted style draws several per round.
 MANY_STROKES = 6000
 
@@ -472,11 +476,12 @@ def corrected(style: StrokeStyle, sample: dict[str, float], result: dict[str, fl
     return _batched(dataclasses.replace(style, **values), n, L)
 
 
-def _crossing(estimates: list[dict[str, float]], Ls: list[float]) -> tuple[float, tuple[float, ...]]:
+def _crossing(estimates: list[dict[str, float]], Ls: list[float], angle: float) -> tuple[float, tuple[float, ...]]:
     """The crossing family's turn and where the schedule's layers start (``layer_from``): the
     crossing layer at the lightest sample that shows a second family (else where the default
     schedule starts it on the reference ladder, or just darker than the darkest sample, whichever
-    is darker), the diagonal layer just darker than the darkest sample (or the default's)."""
+    is darker); the diagonal layer, in a drawn set, at the lightest darker sample with a family
+    `DIAGONAL_GAP` or more from both (else just darker than the darkest sample, or the default's)."""
     from tamkit.generate.config import default_layer_starts
     from tamkit.generate.ladders import LADDERS
 
@@ -489,7 +494,14 @@ def _crossing(estimates: list[dict[str, float]], Ls: list[float]) -> tuple[float
         cross, cross_from = float(e["cross"]), L + 0.05
     else:
         cross, cross_from = 90.0, min(defaults[0], darkest)
-    return cross, (round(cross_from, 2), round(min(defaults[1], darkest, cross_from - 0.1), 2))
+
+    def diagonal(e: dict[str, float]) -> bool:
+        families = [e["angle"], e["angle"] + e["cross"]][: int(e["families"])]
+        return any(min(abs(_circ_diff(f, angle)), abs(_circ_diff(f, angle + cross))) >= DIAGONAL_GAP for f in families)
+
+    turned = [v for v, e in zip(Ls, estimates, strict=True) if len(Ls) > 1 and v < cross_from and diagonal(e)]
+    diagonal_from = max(turned) + 0.05 if turned else min(defaults[1], darkest)
+    return cross, (round(cross_from, 2), round(min(diagonal_from, cross_from - 0.1), 2))
 
 
 @dataclass(frozen=True)
@@ -635,6 +647,12 @@ def _crossing_start(ladder: tuple[float, ...], tone: int, start: int, L: float) 
     return round(L + 0.05, 2) if start >= tone else round(0.5 * (ladder[start] + ladder[start - 1]), 2)
 
 
+def _mix(weight: float, wanted: float, got: float) -> float:
+    """One step of a tone's ``cross_weight``: the odds of crossing strokes it missed by, damped."""
+    odds = (max(wanted, 0.01) / max(1.0 - wanted, 0.01)) / (max(got, 0.01) / max(1.0 - got, 0.01))
+    return float(min(max(weight * min(max(odds, 0.25), 4.0) ** DAMPING, 0.01), 100.0))
+
+
 def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
     """Estimate a style from samples (one, or a drawn set: one per tone, each its own style).
 
@@ -644,6 +662,8 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
     (`corrected`); the round whose tones match best (`mismatch`) is kept. One sample with two
     families: the crossing layer starts at the sample's tone, and a tone lighter each round while
     the generated tone shows less of the crossing family than the sample (`SHARE_TOLERANCE`).
+    A drawn set: each tone that draws from both layers gets its own ``cross_weight``, moved each
+    round by the odds of crossing strokes its generated tone missed its sample's by (`_mix`).
     """
     if not samples:
         raise InputError("fit needs at least one sample")
@@ -651,7 +671,7 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
     n = _test_size(samples)
     Ls = [s.L for s in samples]
     lightest = estimates[int(np.argmax(Ls))]
-    cross, layer_from = _crossing(estimates, Ls)
+    cross, layer_from = _crossing(estimates, Ls, float(lightest["angle"]))
     styles = [first_guess(e, min(s.luminance.shape), s.L) for e, s in zip(estimates, samples, strict=True)]
     if len(samples) > 1:  # the paper is one sheet under every tone
         styles = [dataclasses.replace(st, grain=styles[int(np.argmax(Ls))].grain) for st in styles]
@@ -661,6 +681,9 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
     ladder, (tone,) = _test_ladder(Ls) if len(samples) == 1 else ((), (0,))
     crossed = len(samples) == 1 and estimates[0]["families"] > 1
     start = tone
+    # a drawn set: each tone that draws from several layers gets its own mix (``cross_weight``),
+    # matched to its sample's share of crossing strokes along the set's own two families
+    wanted = None
     best: tuple[float, list[StrokeStyle], tuple[float, ...]] | None = None
     history = []
     for r in range(rounds + 1):
@@ -670,7 +693,17 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
             estimate(Sample(s.name, lum, (1.0, 1.0, 1.0), s.L), direction=e["angle"])
             for (lum, _), s, e in zip(tones, samples, estimates, strict=True)
         ]
-        total = float(np.mean([mismatch(e, g) for e, g in zip(estimates, results, strict=True)]))
+        terms = [mismatch(e, g) for e, g in zip(estimates, results, strict=True)]
+        if len(samples) > 1:
+            if wanted is None:
+                wanted = [_second_share(_tensor_orientation(crop), angle, angle + cross) for _, crop in tones]
+            directions = fit.config().directions
+            mixed = [len(directions[k]) > 1 for k in fit.tones()]
+            got = [_second_share(_tensor_orientation(lum), angle, angle + cross) for lum, _ in tones]
+            for i in range(len(samples)):
+                if mixed[i]:
+                    terms[i] += min(((got[i] - wanted[i]) / SHARE_TOLERANCE) ** 2, MISMATCH_CAP)
+        total = float(np.mean(terms))
         if crossed:
             e = estimates[0]
             share = _second_share(_tensor_orientation(tones[0][0]), e["angle"], e["angle"] + e["cross"])
@@ -686,7 +719,10 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
         ]
         if len(samples) > 1:
             grain = float(np.mean([st.grain for st in styles]))
-            styles = [dataclasses.replace(st, grain=grain) for st in styles]
+            styles = [
+                dataclasses.replace(st, grain=grain, cross_weight=_mix(st.cross_weight, w, g) if m else st.cross_weight)
+                for st, w, g, m in zip(styles, wanted, got, mixed, strict=True)
+            ]
         if crossed and share < estimates[0]["second_share"] - SHARE_TOLERANCE and start > 1:
             start -= 1
             layer_from = (_crossing_start(ladder, tone, start, Ls[0]), *layer_from[1:])

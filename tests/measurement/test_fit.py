@@ -1,6 +1,7 @@
 """`tamkit fit`: estimates recover the style a tone was drawn with; fits are closer to drawn samples
 than the default style; bad samples are one line, exit 2, nothing written."""
 
+import dataclasses
 import math
 from pathlib import Path
 
@@ -128,14 +129,16 @@ def test_the_calibration_recovers_the_ink_darkness(darkness):
 
 
 def test_a_drawn_set_fits_per_tone_styles_and_its_crossing_tone(run_cli, tmp_path):
-    # a set drawn with thin ink in its light tones and wide strokes, crossed, in its dark ones
+    # a set drawn with thin ink in its light tones and wide strokes, crossed, in its dark ones; its
+    # darkest tone adds crossing strokes almost only
     light, dark = StrokeStyle(width=1.2, darkness=0.95), StrokeStyle(width=3.5, darkness=0.95)
+    darkest = dataclasses.replace(dark, cross_weight=30.0)
     cfg = TamConfig(
         size=256,
         ladder=[88, 75, 60, 45],
         seed=2,
-        layer_from=[60.5],
-        tone_strokes=[(88, light), (75, light), (60, dark), (45, dark)],
+        layer_from=[60.5, 20.0],  # no diagonal layer in these four tones
+        tone_strokes=[(88, light), (75, light), (60, dark), (45, darkest)],
     )
     tam = build_tam(cfg)
     paths = []
@@ -151,8 +154,23 @@ def test_a_drawn_set_fits_per_tone_styles_and_its_crossing_tone(run_cli, tmp_pat
     # strokes are read as clearly wider than the lightest's (not yet their 2.9× ratio)
     assert len(widths) == 4 and widths[45.0] > 1.5 * widths[88.0], widths
     assert 45.0 < values["layer_from"][0] <= 61.0  # the crossing starts at the set's third tone
+    # the darkest tone draws from both layers: its mix is fitted to its sample's share of crossing
+    mix = {e["L"]: e.get("cross_weight", values["stroke"]["cross_weight"]) for e in values["tone_stroke"]}
+    assert mix[45.0] > 2.0 and mix[88.0] == mix[75.0] == mix[60.0] == 1.0, mix
     g = run_cli("generate", "--config", out, "--out", tmp_path / "g", "--size", "64", "-q", "--tones", "8")
     assert g.code == 0, g.err
+
+
+def test_a_drawn_sets_diagonal_layer_starts_at_the_first_tone_that_shows_it():
+    # four tones: 0°, 0°, then 90° crossing, then the diagonal (the default schedule of 4 tones)
+    tam = build_tam(TamConfig(size=256, ladder=[88, 75, 60, 45], seed=2))
+    samples = [
+        Sample(f"t{k}", srgb_to_linear(t.levels[0].image / 255.0), (1.0, 1.0, 1.0), t.target_L)
+        for k, t in enumerate(tam.tones)
+    ]
+    fit = fit_samples(samples, rounds=0)
+    assert 60.0 < fit.layer_from[0] <= 75.0 and 45.0 < fit.layer_from[1] <= 60.0, fit.layer_from
+    assert abs(abs(fit.cross) - 90.0) < 5.0
 
 
 def test_the_settings_file_generates_with_any_ladder_and_tones(run_cli, tmp_path):
