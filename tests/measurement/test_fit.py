@@ -2,6 +2,7 @@
 than the default style; bad samples are one line, exit 2, nothing written."""
 
 import dataclasses
+import functools
 import math
 from pathlib import Path
 
@@ -47,22 +48,49 @@ def test_patches_are_found_where_the_strokes_are_drawn_in_patches():
     assert estimate(drawn(STYLES["ink"], tone=2))["patch_size"] == 0
 
 
+DRAWN = [SHARED / f"{name}.png" for name in ("hatch4", "hatch5", "sloppy1", "sloppy2")] + [
+    REFERENCE / f"hatch_{k}.jpg" for k in range(6)
+]
+
+
+@functools.cache
+def fit_of(*paths: Path):
+    """The fit of these samples (one, or a drawn set), once per test session."""
+    return fit_samples([read_sample(p) for p in paths])
+
+
 @pytest.mark.skipif(not SHARED.is_dir(), reason="the hand-drawn samples are in ../shared")
-@pytest.mark.parametrize(
-    "path",
-    [SHARED / f"{name}.png" for name in ("hatch4", "hatch5", "sloppy1", "sloppy2")]
-    + [REFERENCE / f"hatch_{k}.jpg" for k in range(6)],
-    ids=lambda p: p.name,
-)
+@pytest.mark.parametrize("path", DRAWN, ids=lambda p: p.name)
 def test_a_fit_is_at_least_twice_as_close_to_a_drawn_sample_as_the_default(path):
     from tamkit.measurement.fit import default_tones, generated_tones
     from tamkit.measurement.style import style_distance, style_stats
 
-    sample = read_sample(path)
-    fit = fit_samples([sample])
+    fit = fit_of(path)
+    sample = fit.samples[0]
     [(fitted, crop)], [(default, _)] = generated_tones(fit, seed=1), default_tones([sample], seed=1)
     target = style_stats(crop)
     assert 2 * style_distance(target, style_stats(fitted)).total <= style_distance(target, style_stats(default)).total
+
+
+@pytest.mark.skipif(not SHARED.is_dir(), reason="the hand-drawn samples are in ../shared")
+@pytest.mark.parametrize("paths", [(p,) for p in DRAWN] + [tuple(DRAWN[4:])], ids=lambda p: "+".join(x.stem for x in p))
+def test_a_fitted_style_holds_tone_nesting_and_evenness(paths):
+    # what the generator's accuracy report holds for every preset holds for each fitted style: on
+    # the default ladder (the file's own for a set), tone within 0.5 L* at every level, pixelwise
+    # nesting, placement more even than the same strokes at random
+    from tamkit.colour import measure_tone
+    from tamkit.measurement.report import measure
+
+    values = {**fit_of(*paths).settings(), "size": 128, "seed": 3}
+    cfg = TamConfig.from_dict(values)
+    tam = build_tam(cfg)
+    for k, tone in enumerate(tam.tones):
+        for j, lv in enumerate(tone.levels):
+            assert abs(measure_tone(lv.image).L - cfg.ladder[k]) <= 0.5, (k, j)
+            if k:
+                assert (lv.image <= tam.tones[k - 1].levels[j].image).all(), (k, j)
+    ratios = [t.uniformity / t.uniformity_random for t in measure(tam).tones if t.uniformity_random]
+    assert sum(ratios) / len(ratios) < 1.0
 
 
 def test_the_estimate_reads_bend_and_waves_and_the_calibration_recovers_a_bent_style():
