@@ -86,16 +86,11 @@ def generate_config(
     A fitted ladder is solved for the style in the config, the pipeline, the weight table and the
     ideal's ambient floor given.
     """
-    from tamkit.generate.config import TamConfig, is_value_list, resample_ladder
+    from tamkit.generate.config import TamConfig, overlay
 
-    values = dict(file_values or {})
-    for key, value in given.items():
-        if value is not None:
-            values[key] = parse_ladder(value) if key == "ladder" else value
+    parsed = {k: (parse_ladder(v) if k == "ladder" and v is not None else v) for k, v in given.items()}
+    values = overlay(file_values or {}, parsed)
     ladder = values.get("ladder")
-    tones = given.get("tones")
-    if tones is not None and given.get("ladder") is None and is_value_list(ladder) and len(ladder) != tones:
-        values["ladder"] = ladder = resample_ladder(ladder, tones)  # the file's own ladder at --tones
     if not (isinstance(ladder, str) and ladder.startswith("fit:")):
         return TamConfig.from_dict(values), None
     from tamkit.generate.ladder_fit import fit_ladder

@@ -314,13 +314,7 @@ class TamConfig:
     @classmethod
     def from_toml(cls, path: str | os.PathLike, **overrides: Any) -> TamConfig:
         """A config from a TOML settings file, with some keys overridden (``None`` values ignored)."""
-        values = read_toml(Path(path))
-        given = {k: v for k, v in overrides.items() if v is not None}
-        ladder = values.get("ladder")
-        if "tones" in given and "ladder" not in given and is_value_list(ladder) and len(ladder) != given["tones"]:
-            given["ladder"] = resample_ladder(ladder, given["tones"])  # a file's own ladder, at the tones asked for
-        values.update(given)
-        return cls.from_dict(values)
+        return cls.from_dict(overlay(read_toml(Path(path)), overrides))
 
 
 # ---------------------------------------------------------------------------- checks
@@ -431,6 +425,22 @@ def _tone_stroke_tables(
     if entries is None:
         return None
     return [{"L": L, **_differences(base, style)} for L, style in entries]
+
+
+def overlay(values: Mapping[str, Any], given: Mapping[str, Any]) -> dict[str, Any]:
+    """Settings (a file's) with the ``given`` ones over them (``None``: not given). A ``tones``
+    given without a ``ladder`` takes the settings' own ladder of L* values to that many tones
+    (`resample_ladder`), so a file's ladder follows a command line's ``--tones``.
+
+    >>> overlay({"ladder": [90.0, 60.0, 30.0], "seed": 1}, {"tones": 5, "seed": None})
+    {'ladder': [90.0, 75.0, 60.0, 45.0, 30.0], 'seed': 1, 'tones': 5}
+    """
+    out = dict(values)
+    out.update({k: v for k, v in given.items() if v is not None})
+    ladder, tones = values.get("ladder"), given.get("tones")
+    if tones is not None and given.get("ladder") is None and is_value_list(ladder) and len(ladder) != tones:
+        out["ladder"] = resample_ladder(ladder, tones)
+    return out
 
 
 def is_value_list(raw: Any) -> bool:

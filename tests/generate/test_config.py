@@ -128,6 +128,14 @@ def test_config_file_errors(tmp_path):
     assert TamConfig.from_toml(good, size=32, seed=None).size == 32
 
 
+def test_a_files_own_ladder_follows_the_tones_asked_for_unless_a_ladder_is_given(tmp_path):
+    path = tmp_path / "set.toml"
+    path.write_text("ladder = [90.0, 60.0, 30.0]\n")
+    assert TamConfig.from_toml(path).ladder == (90.0, 60.0, 30.0)
+    assert TamConfig.from_toml(path, tones=5).ladder == (90.0, 75.0, 60.0, 45.0, 30.0)
+    assert TamConfig.from_toml(path, tones=2, ladder=[80.0, 40.0]).ladder == (80.0, 40.0)
+
+
 def test_small_sizes_lower_the_default_min_stroke_size():
     assert TamConfig(size=8).min_stroke_size == 8
     assert TamConfig(size=1024).min_stroke_size == 16
