@@ -707,7 +707,7 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
         if crossed:
             e = estimates[0]
             share = _second_share(_tensor_orientation(tones[0][0]), e["angle"], e["angle"] + e["cross"])
-            total += ((share - e["second_share"]) / SHARE_TOLERANCE) ** 2
+            total += min(((share - e["second_share"]) / SHARE_TOLERANCE) ** 2, MISMATCH_CAP)
         history.append(total)
         if best is None or total < best[0]:
             best = (total, fit.styles, layer_from)
