@@ -267,6 +267,21 @@ def style_figures() -> None:
 TABLE_SEEDS = (0, 1, 2)
 
 
+def _set_picture(pairs: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
+    """A drawn set's samples (top row) over the tones fitted to them (bottom row), at native size."""
+    from tamkit.colour import linear_to_code
+
+    def row(images: list[np.ndarray]) -> np.ndarray:
+        gap = np.full((images[0].shape[0], 8), 255, np.uint8)
+        parts: list[np.ndarray] = []
+        for k, image in enumerate(images):
+            parts += ([gap] if k else []) + [linear_to_code(image).astype(np.uint8)]
+        return np.hstack(parts)
+
+    top, bottom = row([crop for _, crop in pairs]), row([fitted for fitted, _ in pairs])
+    return np.vstack([top, np.full((8, top.shape[1]), 255, np.uint8), bottom])
+
+
 def style_table() -> None:
     """docs/styles.md's tables: the style distance of the default style and of the style `tamkit
     fit` estimates, from each drawn sample (fitted alone), and from each tone of the reference set
@@ -302,6 +317,8 @@ def style_table() -> None:
                     gap = np.full((crop.shape[0], 8), 255, np.uint8)
                     pic = np.hstack([linear_to_code(crop), gap, linear_to_code(fitted)]).astype(np.uint8)
                     write_png(IMAGES / f"fit_{group[0].stem}.png", pic)
+            if seed == 0 and len(group) > 1:  # a drawn set: its samples over the fitted set's tones
+                write_png(IMAGES / "fit_reference_set.png", _set_picture(generated_tones(fit, seed)))
         out = []
         for path, sample, (d, f) in zip(group, samples, sums, strict=True):
             dt, ft = float(np.mean(list(d.values()))), float(np.mean(list(f.values())))
