@@ -1,4 +1,5 @@
-"""Shared fixtures: small TAMs built once per session, the reference set, a CLI runner."""
+"""Shared fixtures: small TAMs built once per session, the reference set, a CLI runner, the check
+that a TAM is on tone and nested."""
 
 from __future__ import annotations
 
@@ -17,6 +18,23 @@ from tamkit.tam import Tam
 
 REPO = Path(__file__).resolve().parents[1]
 REFERENCE = REPO.parent / "shared" / "reference" / "unity-book-hatch"
+
+
+def _assert_on_tone_and_nested(tam: Tam, ladder, tolerance: float = 0.5) -> None:
+    from tamkit.colour import measure_tone
+
+    for k, tone in enumerate(tam.tones):
+        for j, lv in enumerate(tone.levels):
+            assert abs(measure_tone(lv.image).L - ladder[k]) <= tolerance, (k, j)
+            if k:
+                assert (lv.image <= tam.tones[k - 1].levels[j].image).all(), (k, j)
+
+
+@pytest.fixture(scope="session")
+def on_tone_and_nested():
+    """``check(tam, ladder)``: every tone within 0.5 L* of its target at every level, and no pixel of
+    any level lighter than the same pixel of the tone before (nesting)."""
+    return _assert_on_tone_and_nested
 
 
 @pytest.fixture(scope="session")

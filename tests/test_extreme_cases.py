@@ -148,18 +148,14 @@ def stroke_styles(draw):
 
 @settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True)
 @given(seed=st.integers(0, 2**31), style=stroke_styles())
-def test_any_stroke_style_holds_tone_nesting_and_evenness(seed, style):
+def test_any_stroke_style_holds_tone_nesting_and_evenness(seed, style, on_tone_and_nested):
     from tamkit.measurement.report import measure
 
     # 128 px: on 64 px, a few texture-long strokes make the evenness figure noise, and a full paper
     # tooth (grain 1) takes both it and the random baseline's to the paper's own pattern
     cfg = TamConfig(size=128, seed=seed, style=style)
     tam = build_tam(cfg)
-    for k, tone in enumerate(tam.tones):
-        for j, lv in enumerate(tone.levels):
-            assert abs(measure_tone(lv.image).L - cfg.ladder[k]) <= 0.5, (k, j)
-            if k:
-                assert (lv.image <= tam.tones[k - 1].levels[j].image).all()
+    on_tone_and_nested(tam, cfg.ladder)
     if style.length_max > 0.6:
         return  # strokes nearly as long as the texture: random places differ from tamkit's by a row offset only
     report = measure(tam)

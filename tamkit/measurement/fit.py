@@ -683,7 +683,11 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
     start = tone
     # a drawn set: each tone that draws from several layers gets its own mix (``cross_weight``),
     # matched to its sample's share of crossing strokes along the set's own two families
-    wanted = None
+    if len(samples) > 1:
+        wanted = [_second_share(_tensor_orientation(s.luminance[:n, :n]), angle, angle + cross) for s in samples]
+        first = FitResult(styles, angle, cross, layer_from, list(samples), estimates)
+        directions = first.config().directions
+        mixed = [len(directions[k]) > 1 for k in first.tones()]
     best: tuple[float, list[StrokeStyle], tuple[float, ...]] | None = None
     history = []
     for r in range(rounds + 1):
@@ -695,10 +699,6 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
         ]
         terms = [mismatch(e, g) for e, g in zip(estimates, results, strict=True)]
         if len(samples) > 1:
-            if wanted is None:
-                wanted = [_second_share(_tensor_orientation(crop), angle, angle + cross) for _, crop in tones]
-            directions = fit.config().directions
-            mixed = [len(directions[k]) > 1 for k in fit.tones()]
             got = [_second_share(_tensor_orientation(lum), angle, angle + cross) for lum, _ in tones]
             for i in range(len(samples)):
                 if mixed[i]:

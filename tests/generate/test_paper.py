@@ -1,6 +1,5 @@
 import numpy as np
 
-from tamkit.colour import measure_tone
 from tamkit.generate.builder import build_tam
 from tamkit.generate.config import TamConfig
 from tamkit.generate.paper import deposit_maps, paper_height
@@ -27,15 +26,11 @@ def test_smaller_levels_average_the_same_sheet():
     assert deposit_maps(64, seed=1, grain=0.0, scale=1.0, levels=4) == []
 
 
-def test_grain_shows_the_same_paper_under_every_tone_and_keeps_tone_and_nesting():
+def test_grain_shows_the_same_paper_under_every_tone_and_keeps_tone_and_nesting(on_tone_and_nested):
     cfg = TamConfig(size=64, seed=2, style=StrokeStyle(grain=0.8, grain_scale=1.0, width=3.0))
     tam = build_tam(cfg)
     paper = paper_height(64, seed=2, scale=1.0)
-    for k, tone in enumerate(tam.tones):
-        for j, lv in enumerate(tone.levels):
-            assert abs(measure_tone(lv.image).L - cfg.ladder[k]) <= 0.5, (k, j)
-            if k:
-                assert (lv.image <= tam.tones[k - 1].levels[j].image).all()
+    on_tone_and_nested(tam, cfg.ladder)
     # the ink sits where the paper is high: darkness correlates with the height in every tone
     for tone in tam.tones[2:]:
         ink = 255.0 - tone.levels[0].image

@@ -48,19 +48,14 @@ def test_the_presets_issue_10_asks_for_exist_and_read_as_toml_bases():
 
 
 @pytest.mark.parametrize("name", sorted(STYLES))
-def test_every_style_holds_tone_at_every_level_and_nests(name):
-    from tamkit.colour import measure_tone
+def test_every_style_holds_tone_at_every_level_and_nests(name, on_tone_and_nested):
     from tamkit.generate.builder import build_tam
     from tamkit.generate.config import TamConfig
     from tamkit.measurement.report import measure
 
     cfg = TamConfig(size=128, style=name, seed=1)
     tam = build_tam(cfg)
-    for k, tone in enumerate(tam.tones):
-        for j, lv in enumerate(tone.levels):
-            assert abs(measure_tone(lv.image).L - cfg.ladder[k]) <= 0.5, (k, j)
-            if k:
-                assert (lv.image <= tam.tones[k - 1].levels[j].image).all(), (k, j)
+    on_tone_and_nested(tam, cfg.ladder)
     report = measure(tam)
     assert not [f for f in report.flags if f.kind.value != "seam"], report.flags  # tone, drift, order, nesting
     ratios = [t.uniformity / t.uniformity_random for t in report.tones if t.uniformity_random]
@@ -76,8 +71,7 @@ def test_tiny_patches_are_refused_not_allocated():
     assert StrokeStyle(patch_size=0.0).patch_size == 0.0
 
 
-def test_per_tone_styles_draw_each_tones_new_strokes_and_still_nest():
-    from tamkit.colour import measure_tone
+def test_per_tone_styles_draw_each_tones_new_strokes_and_still_nest(on_tone_and_nested):
     from tamkit.generate.builder import build_tam
     from tamkit.generate.config import TamConfig
     from tamkit.generate.strokes import STROKE_COLUMNS
@@ -93,14 +87,10 @@ def test_per_tone_styles_draw_each_tones_new_strokes_and_still_nest():
     for k in range(4):
         drawn = tam.strokes[tam.strokes[:, tone] == k, width]
         assert len(drawn) and (drawn == (1.0 if k < 2 else 4.0)).all(), k
-        for j, lv in enumerate(tam.tones[k].levels):
-            assert abs(measure_tone(lv.image).L - cfg.ladder[k]) <= 0.5, (k, j)
-            if k:
-                assert (lv.image <= tam.tones[k - 1].levels[j].image).all(), (k, j)
+    on_tone_and_nested(tam, cfg.ladder)
 
 
-def test_cross_weight_sets_each_tones_mix_of_direction_layers_and_still_nests():
-    from tamkit.colour import measure_tone
+def test_cross_weight_sets_each_tones_mix_of_direction_layers_and_still_nests(on_tone_and_nested):
     from tamkit.generate.builder import build_tam
     from tamkit.generate.config import TamConfig
     from tamkit.generate.strokes import STROKE_COLUMNS
@@ -129,8 +119,4 @@ def test_cross_weight_sets_each_tones_mix_of_direction_layers_and_still_nests():
     # weight 9: nine crossing candidates to one (the best of each round is kept, so weight 1 is not
     # half and half: there, more of the kept strokes are the first layer's)
     assert many2 > max(0.75, even2 + 0.3) and many3 > max(0.75, even3 + 0.3)
-    for k in range(4):
-        for j, lv in enumerate(tam.tones[k].levels):
-            assert abs(measure_tone(lv.image).L - cfg.ladder[k]) <= 0.5, (k, j)
-            if k:
-                assert (lv.image <= tam.tones[k - 1].levels[j].image).all(), (k, j)
+    on_tone_and_nested(tam, cfg.ladder)

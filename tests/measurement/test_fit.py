@@ -74,21 +74,16 @@ def test_a_fit_is_at_least_twice_as_close_to_a_drawn_sample_as_the_default(path)
 
 @pytest.mark.skipif(not SHARED.is_dir(), reason="the hand-drawn samples are in ../shared")
 @pytest.mark.parametrize("paths", [(p,) for p in DRAWN] + [tuple(DRAWN[4:])], ids=lambda p: "+".join(x.stem for x in p))
-def test_a_fitted_style_holds_tone_nesting_and_evenness(paths):
+def test_a_fitted_style_holds_tone_nesting_and_evenness(paths, on_tone_and_nested):
     # what the generator's accuracy report holds for every preset holds for each fitted style: on
     # the default ladder (the file's own for a set), tone within 0.5 L* at every level, pixelwise
     # nesting, placement more even than the same strokes at random
-    from tamkit.colour import measure_tone
     from tamkit.measurement.report import measure
 
     values = {**fit_of(*paths).settings(), "size": 128, "seed": 3}
     cfg = TamConfig.from_dict(values)
     tam = build_tam(cfg)
-    for k, tone in enumerate(tam.tones):
-        for j, lv in enumerate(tone.levels):
-            assert abs(measure_tone(lv.image).L - cfg.ladder[k]) <= 0.5, (k, j)
-            if k:
-                assert (lv.image <= tam.tones[k - 1].levels[j].image).all(), (k, j)
+    on_tone_and_nested(tam, cfg.ladder)
     ratios = [t.uniformity / t.uniformity_random for t in measure(tam).tones if t.uniformity_random]
     assert sum(ratios) / len(ratios) < 1.0
 
