@@ -435,6 +435,7 @@ def fit(samples: tuple[Path, ...], out: Path, force: bool, quiet: bool) -> None:
         "pressure_shape",
         "taper_start",
         "taper_end",
+        "whole",
         "grain",
         "patch_size",
         "patch_turn",

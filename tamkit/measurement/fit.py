@@ -57,6 +57,12 @@ SEPARATE_INK = 0.45
 LONG_PIECES = 0.5
 #: Read only from a sample whose strokes are apart (`SEPARATE_INK`).
 SHAPE_KEYS = ("curvature", "waviness")
+#: What is read at whole strokes' ends, and the tapers among them, which the distance transform
+#: resolves only on strokes this wide (px): a 2 px stroke's skeleton is 1 px from its edge all along.
+END_KEYS = ("taper_start", "taper_end", "pressure", "pressure_shape")
+END_WIDTH = 2.5
+#: A lean reading smaller than this is what strokes drawn without one read (−0.07 to 0.07).
+LEAN_SHOWN = 0.25
 #: A sample's grain estimate under this is smooth ink (a scan's noise and JPEG's blocks read
 #: about 0.02 to 0.03 there): no paper grain is fitted.
 GRAINY = 0.04
@@ -65,6 +71,10 @@ GRAINY = 0.04
 DIAGONAL_GAP = 20.0
 #: Over this many strokes, a fitted style draws several per round.
 MANY_STROKES = 6000
+#: Stretches of a whole stroke's profile, and the whole strokes (both ends the skeleton's own) the
+#: tapers, pressure and lean are read from at least.
+END_BINS = 20
+MIN_WHOLE = 6
 
 
 def _circ_mean(angles: np.ndarray, weights: np.ndarray) -> float:
@@ -207,7 +217,7 @@ def _pieces(skeleton: np.ndarray, lum: np.ndarray, dt: np.ndarray, direction: fl
     cuts = np.flatnonzero(np.diff(lab)) + 1
     u = np.array([math.cos(math.radians(direction)), math.sin(math.radians(direction))])
     bends, waves, weights, fine = [], [], [], []
-    starts, ends = [], []  # (darkness profile, width profile) at true stroke ends
+    whole = []  # (darkness profile, width profile) of the pieces that are whole strokes
     for py, px in zip(np.split(ys, cuts), np.split(xs, cuts), strict=True):
         if len(py) < 16:
             continue
@@ -228,15 +238,12 @@ def _pieces(skeleton: np.ndarray, lum: np.ndarray, dt: np.ndarray, direction: fl
         wide = 2.0 * dt[py[o], px[o]]
         smooth = np.convolve(dark, np.ones(5) / 5, mode="valid")
         fine.append((float(np.std(dark[2:-2] - smooth)), float(np.mean(dark))))
-        bins = np.minimum((np.arange(len(o)) * 10) // len(o), 9)
-        counts = np.bincount(bins, minlength=10)
-        prof = (np.bincount(bins, dark, minlength=10) / counts, np.bincount(bins, wide, minlength=10) / counts)
-        if neighbours[py[o[0]], px[o[0]]] == 1:
-            starts.append(prof)
-        if neighbours[py[o[-1]], px[o[-1]]] == 1:
-            ends.append(prof)
+        if neighbours[py[o[0]], px[o[0]]] == 1 and neighbours[py[o[-1]], px[o[-1]]] == 1 and len(o) >= END_BINS:
+            bins = np.minimum((np.arange(len(o)) * END_BINS) // len(o), END_BINS - 1)
+            counts = np.bincount(bins, minlength=END_BINS)
+            whole.append((np.bincount(bins, dark, END_BINS) / counts, np.bincount(bins, wide, END_BINS) / counts))
     out = dict.fromkeys(("curvature", "waviness", "pressure", "pressure_shape", "taper_start", "taper_end"), 0.0)
-    out["grain"] = 0.0
+    out["grain"] = out["whole"] = 0.0
     out["long_pieces"] = float(sum(weights) / max(int(sk.sum()), 1))
     if not weights:
         return out
@@ -249,16 +256,40 @@ def _pieces(skeleton: np.ndarray, lum: np.ndarray, dt: np.ndarray, direction: fl
     out["curvature"] = wmedian(bends) * stroke_px / 8.0
     out["waviness"] = wmedian(waves) / max(stroke_px, 1.0)
     out["grain"] = float(np.mean([f for f, _ in fine]) / max(np.mean([m for _, m in fine]), 1e-3))
-    if len(starts) >= 3 and len(ends) >= 3:
-        sd, sw = (np.mean([p[i] for p in starts], axis=0) for i in (0, 1))
-        ed, ew = (np.mean([p[i] for p in ends], axis=0) for i in (0, 1))
-        mid = max(0.5 * float(sd[3:7].mean() + ed[3:7].mean()), 1e-6)
-        wmid = max(0.5 * float(sw[3:7].mean() + ew[3:7].mean()), 1e-6)
-        out["pressure"] = 1.0 - 0.5 * float(sd[0] + ed[9]) / mid
-        out["pressure_shape"] = float(ed[9] - sd[0]) / mid
-        out["taper_start"] = 1.0 - float(sw[0]) / wmid
-        out["taper_end"] = 1.0 - float(ew[9]) / wmid
+    out["whole"] = float(len(whole))
+    if len(whole) >= MIN_WHOLE:
+        out.update(_end_readings(np.mean([p[0] for p in whole], axis=0), np.mean([p[1] for p in whole], axis=0)))
     return out
+
+
+def _end_readings(dark: np.ndarray, wide: np.ndarray) -> dict[str, float]:
+    """Tapers, pressure and lean from whole strokes' mean darkness and width profiles (`END_BINS`
+    stretches from start to end): each taper, how far from its end the width reaches 90 % of the
+    middle's (over 0.684, where the rasterizer's ease reaches 90 %); pressure, the ends' darkness
+    against the middle's line carried out to them; lean, that line's slope, start to end."""
+    n = len(dark)
+    centre = slice(int(0.35 * n), int(0.65 * n))
+    dmid, wmid = max(float(dark[centre].mean()), 1e-6), max(float(wide[centre].mean()), 1e-6)
+    x = (np.arange(n) + 0.5) / n
+
+    def reach(w: np.ndarray) -> float:  # where the width first reaches 90 % of the middle's
+        over = np.flatnonzero(w >= 0.9 * wmid)
+        i = int(over[0]) if len(over) else n // 2
+        if i == 0:
+            return 0.0
+        f = (0.9 * wmid - w[i - 1]) / max(w[i] - w[i - 1], 1e-9)
+        return float(x[i - 1] + f / n) / 0.684
+
+    inner = slice(int(0.15 * n), n - int(0.15 * n))
+    slope, offset = (float(c) for c in np.polyfit(x[inner], dark[inner], 1))
+    # each end's darkness against the middle's line carried out to it (a lean is not pressure)
+    line = np.maximum(offset + slope * x[[0, -1]], 1e-6)
+    return {
+        "taper_start": reach(wide[: n // 2]),
+        "taper_end": reach(wide[::-1][: n // 2]),
+        "pressure": 1.0 - 0.5 * float(dark[0] / line[0] + dark[-1] / line[1]),
+        "pressure_shape": slope / dmid,
+    }
 
 
 def estimate(sample: Sample, direction: float | None = None) -> dict[str, float]:
@@ -277,6 +308,9 @@ def estimate(sample: Sample, direction: float | None = None) -> dict[str, float]
     if len(angle) < 8:
         raise InputError(f"{sample.name}: no strokes found (fewer than 8 line segments)")
     fams = _families(angle, length)
+    # the main family in [-90°, 90°): a stroke drawn left to right starts at its left end, as the
+    # generator draws it at that angle (the along-stroke readings, start to end, are in that frame)
+    fams[0] = float(_circ_diff(fams[0], 0.0))
     tensor = _tensor_orientation(lum)
     if len(fams) == 1:
         second = _tensor_second(tensor, fams[0])
@@ -362,6 +396,7 @@ CALIBRATION: dict[str, tuple[str, float, float]] = {
     "curvature": ("step", 5.0, 0.05),
     "waviness": ("step", 5.0, 0.02),
     "grain": ("step", 20.0, 0.25),
+    "pressure": ("step", 3.0, 0.2),
 }
 TOLERANCE = {
     "width": 0.1,  # of the log
@@ -373,6 +408,7 @@ TOLERANCE = {
     "curvature": 0.005,
     "waviness": 0.003,
     "grain": 0.01,
+    "pressure": 0.03,
 }
 #: How close the crossing family's share of a generated tone must come to its sample's.
 SHARE_TOLERANCE = 0.05
@@ -392,12 +428,31 @@ def _ink_code(darkness: float) -> float:
 MISMATCH_CAP = 25.0
 
 
+def _readable(key: str, sample: dict[str, float]) -> bool:
+    """Whether a sample shows ``key`` well enough to fit it: bend and waves where strokes are
+    apart, grain where the sample shows some; what is read at stroke ends where there are
+    `MIN_WHOLE` whole strokes: the lean where it reads `LEAN_SHOWN` or more, the tapers and the
+    pressure where strokes are `END_WIDTH` wide (a thinner stroke's skeleton is 1 px from its
+    edge all along, and its core lightens where it narrows)."""
+    if key in SHAPE_KEYS:
+        return bool(sample["separate"])
+    if key == "grain":
+        return sample["grain"] >= GRAINY
+    if key in END_KEYS:
+        if sample["whole"] < MIN_WHOLE:
+            return False
+        if key == "pressure_shape":
+            return abs(sample["pressure_shape"]) >= LEAN_SHOWN
+        return sample["width"] >= END_WIDTH
+    return True
+
+
 def mismatch(sample: dict[str, float], result: dict[str, float]) -> float:
     """How far a generated tone's estimates are from its sample's: the squared differences in
     `TOLERANCE` units, each at most `MISMATCH_CAP`, summed (the calibration's own measure, not the style distance)."""
     total = 0.0
     for key, tol in TOLERANCE.items():
-        if (key in SHAPE_KEYS and not sample["separate"]) or (key == "grain" and sample["grain"] < GRAINY):
+        if not _readable(key, sample):
             continue
         if CALIBRATION[key][0] == "ratio":
             d = math.log(max(result[key], 1e-6) / max(sample[key], 1e-6))
@@ -429,10 +484,13 @@ def first_guess(e: dict[str, float], n: int, L: float) -> StrokeStyle:
             darkness_jitter=_clip(e["darkness_jitter"], "darkness_jitter"),
             curvature=_clip(e["curvature"], "curvature") if e["separate"] else 0.01,
             waviness=_clip(e["waviness"], "waviness") if e["separate"] else 0.0,
-            taper_start=0.15,
-            taper_end=0.25,
+            # read at whole strokes' ends where they show (the pencil's otherwise); the pressure
+            # reading is biased (0.1–0.2 with none): the calibration moves it from the pencil's
+            taper_start=_clip(e["taper_start"], "taper_start") if _readable("taper_start", e) else 0.15,
+            taper_end=_clip(e["taper_end"], "taper_end") if _readable("taper_end", e) else 0.25,
             tip=0.4,
             pressure=0.3,
+            pressure_shape=_clip(e["pressure_shape"], "pressure_shape") if _readable("pressure_shape", e) else 0.0,
             grain=0.0,
             patch_size=e["patch_size"] if patchy else 0.0,
             patch_spread=_clip(1.5 * e["patch_turn"], "patch_spread") if patchy else 0.0,
@@ -454,9 +512,7 @@ def corrected(style: StrokeStyle, sample: dict[str, float], result: dict[str, fl
     values = {}
     for key, (how, slope, limit) in CALIBRATION.items():
         v = getattr(style, key)
-        if key in SHAPE_KEYS and not sample["separate"]:
-            continue
-        if key == "grain" and sample["grain"] < GRAINY:
+        if not _readable(key, sample):
             continue
         if how == "ratio":
             r = (max(sample[key], 1e-6) / max(result[key], 1e-6)) ** (slope * DAMPING)

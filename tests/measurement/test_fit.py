@@ -145,6 +145,49 @@ def test_the_crossing_starts_as_much_lighter_than_the_sample_as_its_share_of_cro
     assert own.L < fit_samples([own]).layer_from[0] < own.L + 1
 
 
+_ENDS = dict(width=4.0, length_min=0.2, length_max=0.4, darkness=0.9, tip=0.3, pressure=0.4)
+
+
+@pytest.mark.parametrize(
+    "values",
+    [
+        dict(taper_start=0.05, taper_end=0.4),
+        dict(taper_start=0.4, taper_end=0.05),
+        dict(pressure=0.0),
+        dict(pressure=0.8),
+        dict(pressure_shape=-0.6),
+        dict(pressure_shape=0.6),
+    ],
+    ids=lambda v: ",".join(f"{k}={x}" for k, x in v.items()),
+)
+def test_the_fit_recovers_tapers_pressure_and_lean_of_wide_strokes(values):
+    truth = StrokeStyle(**{**_ENDS, "taper_start": 0.15, "taper_end": 0.25, **values})
+    fitted = fit_samples([drawn(truth, tone=0)]).style
+    assert abs(fitted.taper_start - truth.taper_start) < 0.12
+    assert abs(fitted.taper_end - truth.taper_end) < 0.12
+    assert abs(fitted.pressure_shape - truth.pressure_shape) < 0.2
+    # a strong lean fades one end out of the ink mask, which the pressure then over-reads
+    # (0.57–0.67 for 0.4 under a lean of −0.6; docs/styles.md)
+    assert abs(fitted.pressure - truth.pressure) < (0.2 if truth.pressure_shape == 0 else 0.35)
+
+
+def test_a_stroke_drawn_right_to_left_is_fitted_as_the_same_stroke_left_to_right():
+    # at 170° the generator starts each stroke at its right end: the fit reads it at −10°, from
+    # the left, so its tapers and lean are the other way round
+    truth = StrokeStyle(**{**_ENDS, "taper_start": 0.4, "taper_end": 0.05, "pressure_shape": 0.6})
+    fit = fit_samples([drawn(truth, angle=170.0, tone=0)])
+    assert abs(fit.angle + 10.0) < 2.0
+    assert fit.style.taper_end > 0.25 > 0.12 > fit.style.taper_start
+    assert fit.style.pressure_shape < -0.4
+
+
+def test_tapers_and_pressure_are_left_at_the_pencils_where_strokes_are_too_thin_to_show_them():
+    e = estimate(drawn(StrokeStyle(**{**_ENDS, "width": 2.0, "taper_start": 0.5}), tone=0))
+    assert e["whole"] >= 6  # whole strokes are there; their ends are not resolved
+    style = fit_samples([drawn(StrokeStyle(**{**_ENDS, "width": 2.0, "taper_start": 0.5}), tone=0)]).style
+    assert (style.taper_start, style.taper_end) == (0.15, 0.25)
+
+
 @pytest.mark.parametrize("darkness", [0.7, 0.9])
 def test_the_calibration_recovers_the_ink_darkness(darkness):
     fitted = fit_samples([_generated(1, style=StrokeStyle(darkness=darkness, darkness_jitter=0.05))]).style
