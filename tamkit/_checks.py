@@ -30,6 +30,13 @@ def integer(field: str, value: Any, lo: int, hi: int) -> int:
     return int(value)
 
 
+def boolean(field: str, value: Any) -> bool:
+    """``True`` or ``False`` (numbers and strings are refused)."""
+    if not isinstance(value, bool):
+        raise SettingError(field, f"expected true or false, got {short(value)}")
+    return value
+
+
 def power_of_two(field: str, value: Any, lo: int, hi: int) -> int:
     """An integer power of two within ``[lo, hi]``."""
     v = integer(field, value, lo, hi)

@@ -41,6 +41,7 @@ CONFIG_KEYS = (
     "angle",
     "cross",
     "layer_from",
+    "layer_alone",
     "stroke",
     "tone_stroke",
 )
@@ -50,17 +51,18 @@ PAPER_PARAMETERS = ("grain", "grain_scale")
 
 
 def default_directions(
-    tones: int, angle: float = 0.0, cross: float = 90.0, starts: Sequence[int] | None = None
+    tones: int, angle: float = 0.0, cross: float = 90.0, starts: Sequence[int] | None = None, alone: bool = True
 ) -> tuple[tuple[float, ...], ...]:
     """Direction schedule: the lighter half hatches at ``angle``, the darker half adds ``angle + cross``,
     and the darkest tones add diagonal layers: ``angle + cross / 2`` from the darkest sixth (at
     least the darkest tone, from 4 tones on), ``angle − cross / 2`` from the darkest twelfth (from
     12 tones on).
 
-    The first tone of each new layer draws only that layer's strokes, so it reads at once; later
-    tones draw from every layer so far. ``starts`` gives the first tone of the second, third, …
-    layers instead (`layer_starts`: from a config's ``layer_from``); a start of ``tones`` or more
-    never opens its layer.
+    The first tone of each new layer draws only that layer's strokes, so it reads at once
+    (``alone=False``: from every layer so far, so that it comes in gradually, in the share the
+    tone's ``cross_weight`` gives it); later tones draw from every layer so far. ``starts`` gives
+    the first tone of the second, third, … layers instead (`layer_starts`: from a config's
+    ``layer_from``); a start of ``tones`` or more never opens its layer.
 
     Examples
     --------
@@ -70,6 +72,8 @@ def default_directions(
     ((90.0,), (0.0, 90.0), (45.0,))
     >>> default_directions(6, starts=[4, 6])        # crossing from tone 4, no diagonal
     ((0.0,), (0.0,), (0.0,), (0.0,), (90.0,), (0.0, 90.0))
+    >>> default_directions(4, alone=False)
+    ((0.0,), (0.0,), (0.0, 90.0), (0.0, 90.0, 45.0))
     """
     layers = [angle, angle + cross, angle + cross / 2, angle - cross / 2]
     if starts is None:
@@ -79,7 +83,8 @@ def default_directions(
     for k in range(tones):
         opened = [i for i, start in enumerate(starts) if start <= k]
         newest = opened[-1]
-        out.append((layers[newest],) if starts[newest] == k and newest > 0 else tuple(layers[i] for i in opened))
+        opening = alone and starts[newest] == k and newest > 0
+        out.append((layers[newest],) if opening else tuple(layers[i] for i in opened))
     return tuple(out)
 
 
@@ -155,6 +160,11 @@ class TamConfig:
         L* at which the schedule's second, third, … layers start (`layer_starts`; ignored when
         ``directions`` is given). Default: the default schedule's starts. `tamkit fit` sets it
         from the tones at which a drawn set shows its crossing families.
+    layer_alone : bool
+        Whether the first tone of each of the schedule's new layers draws only that layer's
+        strokes (the default: the layer reads at once) or from every layer so far (it comes in
+        gradually; `default_directions`). Ignored when ``directions`` is given. `tamkit fit` turns
+        it off for a drawn set, whose tones each get their own mix (``cross_weight``).
     tone_strokes : sequence of mappings, optional
         Per-tone stroke parameters (a config file's ``[[tone_stroke]]`` tables): each an ``L``
         (L*) and parameters that change ``style`` for the tones it is nearest to in L*; a tone
@@ -192,6 +202,7 @@ class TamConfig:
     angle: float = 0.0
     cross: float = 90.0
     layer_from: Sequence[float] | None = None
+    layer_alone: bool = True
     tone_strokes: Sequence[Any] | None = None
     _given: dict[str, Any] = field(init=False, repr=False, compare=False)
     _ladder_name: str = field(init=False, repr=False, compare=False)
@@ -261,6 +272,7 @@ class TamConfig:
             "angle": self.angle,
             "cross": self.cross,
             "layer_from": None if self.layer_from is None else list(self.layer_from),
+            "layer_alone": self.layer_alone,
             "tone_stroke": _tone_stroke_tables(self.style, self.tone_strokes),  # type: ignore[arg-type]
         }
 
@@ -279,11 +291,13 @@ class TamConfig:
         del values["ladder_name"]
         stroke = values.pop("style")
         name = stroke.pop("name")
-        if self.directions == _schedule(self.ladder, self.angle, self.cross, self.layer_from):  # type: ignore[arg-type]
+        if self.directions == _schedule(self.ladder, self.angle, self.cross, self.layer_from, self.layer_alone):  # type: ignore[arg-type]
             del values["directions"]  # the schedule angle and cross give: the file then takes any --tones
         for key in ("layer_from", "tone_stroke"):
             if not values[key]:
                 del values[key]  # TOML has no null
+        if self.layer_alone:
+            del values["layer_alone"]  # the default
         return {**values, "style": name if name in STYLES else "pencil", "stroke": stroke}
 
     @classmethod
@@ -349,10 +363,11 @@ def _resolve(given: dict[str, Any]) -> dict[str, Any]:
         if not isinstance(layer_from, Sequence) or isinstance(layer_from, str | bytes) or len(layer_from) > 3:
             raise SettingError("layer_from", "expected a list of up to 3 L* values (where layers 2, 3, 4 start)")
         layer_from = tuple(_checks.number("layer_from", v, 0.0, 100.0) for v in layer_from)
+    alone = _checks.boolean("layer_alone", given["layer_alone"])
     directions = (
         _directions(given["directions"], tones)
         if given["directions"] is not None
-        else _schedule(ladder, angle, cross, layer_from)
+        else _schedule(ladder, angle, cross, layer_from, alone)
     )
     tone_strokes = _tone_strokes(given["tone_strokes"], style)
     candidates = _candidates(given["candidates"])
@@ -375,15 +390,16 @@ def _resolve(given: dict[str, Any]) -> dict[str, Any]:
         "angle": angle,
         "cross": cross,
         "layer_from": layer_from,
+        "layer_alone": alone,
         "tone_strokes": tone_strokes,
     }
 
 
 def _schedule(
-    ladder: Sequence[float], angle: float, cross: float, layer_from: Sequence[float] | None
+    ladder: Sequence[float], angle: float, cross: float, layer_from: Sequence[float] | None, alone: bool = True
 ) -> tuple[tuple[float, ...], ...]:
     starts = None if layer_from is None else layer_starts(ladder, layer_from)
-    return default_directions(len(ladder), angle, cross, starts)
+    return default_directions(len(ladder), angle, cross, starts, alone)
 
 
 def _tone_strokes(raw: Any, base: StrokeStyle) -> tuple[tuple[float, StrokeStyle], ...] | None:

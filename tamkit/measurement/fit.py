@@ -595,6 +595,9 @@ class FitResult:
         }
         if len(self.samples) > 1:
             values["ladder"] = list(_set_ladder([s.L for s in self.samples]))
+            # a drawn set's crossing may come in gradually: its first crossed tone mixes the
+            # layers too, in the share its own cross_weight gives
+            values["layer_alone"] = False
         base = rounded(self.style)
         values["stroke"] = base
         if len(self.samples) > 1:
@@ -706,7 +709,7 @@ def _crossing_start(ladder: tuple[float, ...], tone: int, start: int, L: float) 
 def _mix(weight: float, wanted: float, got: float) -> float:
     """One step of a tone's ``cross_weight``: the odds of crossing strokes it missed by, damped."""
     odds = (max(wanted, 0.01) / max(1.0 - wanted, 0.01)) / (max(got, 0.01) / max(1.0 - got, 0.01))
-    return float(min(max(weight * min(max(odds, 0.25), 4.0) ** DAMPING, 0.01), 100.0))
+    return float(min(max(weight * min(max(odds, 0.1), 10.0) ** DAMPING, 0.01), 100.0))
 
 
 def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:

@@ -92,6 +92,8 @@ BAD = [
     ({"seed": -1}, "seed: must be between 0"),
     ({"layer_from": 40}, "layer_from: expected a list of up to 3"),
     ({"layer_from": [40, "x"]}, "layer_from: expected a number"),
+    ({"layer_alone": "no"}, "layer_alone: expected true or false"),
+    ({"layer_alone": 0}, "layer_alone: expected true or false"),
     ({"tone_stroke": {"L": 3}}, "tone_stroke: expected a list"),
     ({"tone_stroke": [{"width": 3}]}, r"tone_stroke\[0\]: expected a table with an L"),
     ({"tone_stroke": [{"L": 50, "width": 99}]}, r"tone_stroke\[0\]\.width: must lie in"),
@@ -145,7 +147,7 @@ def test_to_dict_is_plain_data():
     d = TamConfig(size=16, ladder=[90, 50]).to_dict()
     assert list(d) == [
         "size", "tones", "seed", "ladder", "ladder_name", "style", "directions", "candidates", "goodness_scales",
-        "min_stroke_size", "angle", "cross", "layer_from", "tone_stroke",
+        "min_stroke_size", "angle", "cross", "layer_from", "layer_alone", "tone_stroke",
     ]  # fmt: skip
     assert d["ladder"] == [90.0, 50.0] and d["style"]["name"] == "pencil" and d["candidates"] == [48, 16]
 
@@ -157,6 +159,19 @@ def test_layer_from_moves_the_schedules_layers_for_any_ladder():
     first_cross = next(k for k, d in enumerate(eight.directions) if 100.0 in d)
     assert eight.ladder[first_cross] <= 44.3 < eight.ladder[first_cross - 1]
     assert TamConfig(size=16, layer_from=None).directions == default_directions(6)
+
+
+def test_layer_alone_off_mixes_a_new_layers_first_tone_for_any_ladder_and_survives_settings():
+    cfg = TamConfig(size=16, ladder=[93, 83, 72, 60, 44, 24], layer_from=[44.3], layer_alone=False)
+    assert cfg.directions == ((0.0,),) * 4 + ((0.0, 90.0), (0.0, 90.0, 45.0))
+    assert TamConfig(size=16, layer_from=[44.3]).directions[4] == (90.0,)  # the default: alone
+    eight = cfg.replace(ladder="reference", tones=8)
+    first_cross = next(k for k, d in enumerate(eight.directions) if 90.0 in d)
+    assert len(eight.directions[first_cross]) == 2
+    settings = cfg.to_settings()
+    assert settings["layer_alone"] is False and "directions" not in settings  # takes any --tones
+    assert TamConfig.from_dict(settings) == cfg
+    assert "layer_alone" not in TamConfig(size=16).to_settings()
 
 
 def test_tone_strokes_pick_the_nearest_entry_and_survive_a_settings_file(tmp_path):

@@ -220,9 +220,12 @@ def test_a_drawn_set_fits_per_tone_styles_and_its_crossing_tone(run_cli, tmp_pat
     # strokes are read as clearly wider than the lightest's (not yet their 2.9× ratio)
     assert len(widths) == 4 and widths[45.0] > 1.5 * widths[88.0], widths
     assert 45.0 < values["layer_from"][0] <= 61.0  # the crossing starts at the set's third tone
-    # the darkest tone draws from both layers: its mix is fitted to its sample's share of crossing
+    # the crossed tones draw from both layers (the first crossed one too: layer_alone is off), each
+    # mix fitted to its sample's share of crossing: the third tone was drawn from the crossing
+    # layer alone, the darkest mostly; the hatched tones keep the even mix
+    assert values["layer_alone"] is False
     mix = {e["L"]: e.get("cross_weight", values["stroke"]["cross_weight"]) for e in values["tone_stroke"]}
-    assert mix[45.0] > 2.0 and mix[88.0] == mix[75.0] == mix[60.0] == 1.0, mix
+    assert mix[45.0] > 2.0 and mix[60.0] > 2.0 and mix[88.0] == mix[75.0] == 1.0, mix
     g = run_cli("generate", "--config", out, "--out", tmp_path / "g", "--size", "64", "-q", "--tones", "8")
     assert g.code == 0, g.err
 

@@ -35,7 +35,7 @@ STYLE_KEYS = [
     "curvature", "waviness", "wave_cycles", "taper_start", "taper_end", "tip", "pressure",
 ]  # fmt: skip
 CONFIG_KEYS = ["size", "tones", "seed", "ladder", "style", "directions", "candidates", "goodness_scales",
-               "min_stroke_size"]  # fmt: skip
+               "min_stroke_size", "angle", "cross", "layer_from", "layer_alone"]  # fmt: skip
 
 
 # ---------------------------------------------------------------------------- TOML
