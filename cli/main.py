@@ -437,6 +437,7 @@ def fit(samples: tuple[Path, ...], out: Path, force: bool, quiet: bool) -> None:
         "taper_end",
         "whole",
         "grain",
+        "grain_scale",
         "patch_size",
         "patch_turn",
     )

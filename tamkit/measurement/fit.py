@@ -74,6 +74,10 @@ MANY_STROKES = 6000
 #: Stretches of a whole stroke's profile, and the whole strokes (both ends the skeleton's own) the
 #: tapers, pressure and lean are read from at least.
 END_BINS = 20
+#: Lags (px) of the grain's along-stroke autocorrelation, and how many times its scale the
+#: distance to 1/e reads (1.4–1.7 on the rasterized paper at 0.5–2 px).
+GRAIN_LAGS = 16
+GRAIN_SCALE_READ = 1.5
 MIN_WHOLE = 6
 
 
@@ -217,6 +221,7 @@ def _pieces(skeleton: np.ndarray, lum: np.ndarray, dt: np.ndarray, direction: fl
     cuts = np.flatnonzero(np.diff(lab)) + 1
     u = np.array([math.cos(math.radians(direction)), math.sin(math.radians(direction))])
     bends, waves, weights, fine = [], [], [], []
+    lagged = np.zeros((2, GRAIN_LAGS + 1))  # along-piece residual products and counts per lag
     whole = []  # (darkness profile, width profile) of the pieces that are whole strokes
     for py, px in zip(np.split(ys, cuts), np.split(xs, cuts), strict=True):
         if len(py) < 16:
@@ -238,12 +243,21 @@ def _pieces(skeleton: np.ndarray, lum: np.ndarray, dt: np.ndarray, direction: fl
         wide = 2.0 * dt[py[o], px[o]]
         smooth = np.convolve(dark, np.ones(5) / 5, mode="valid")
         fine.append((float(np.std(dark[2:-2] - smooth)), float(np.mean(dark))))
+        # the tooth's size: the darkness along the middle 70 % less a parabola (the stroke's own
+        # pressure and lean), its autocorrelation by lag, pooled over the pieces
+        k = len(o)
+        mid_t, mid_d = t[o][int(0.15 * k) : k - int(0.15 * k)], dark[int(0.15 * k) : k - int(0.15 * k)]
+        if len(mid_d) > GRAIN_LAGS:
+            rest = mid_d - np.polyval(np.polyfit(mid_t, mid_d, 2), mid_t)
+            for lag in range(GRAIN_LAGS + 1):
+                lagged[0, lag] += float(rest[lag:] @ rest[: len(rest) - lag])
+                lagged[1, lag] += len(rest) - lag
         if neighbours[py[o[0]], px[o[0]]] == 1 and neighbours[py[o[-1]], px[o[-1]]] == 1 and len(o) >= END_BINS:
             bins = np.minimum((np.arange(len(o)) * END_BINS) // len(o), END_BINS - 1)
             counts = np.bincount(bins, minlength=END_BINS)
             whole.append((np.bincount(bins, dark, END_BINS) / counts, np.bincount(bins, wide, END_BINS) / counts))
     out = dict.fromkeys(("curvature", "waviness", "pressure", "pressure_shape", "taper_start", "taper_end"), 0.0)
-    out["grain"] = out["whole"] = 0.0
+    out["grain"] = out["whole"] = out["grain_scale"] = 0.0
     out["long_pieces"] = float(sum(weights) / max(int(sk.sum()), 1))
     if not weights:
         return out
@@ -256,10 +270,27 @@ def _pieces(skeleton: np.ndarray, lum: np.ndarray, dt: np.ndarray, direction: fl
     out["curvature"] = wmedian(bends) * stroke_px / 8.0
     out["waviness"] = wmedian(waves) / max(stroke_px, 1.0)
     out["grain"] = float(np.mean([f for f, _ in fine]) / max(np.mean([m for _, m in fine]), 1e-3))
+    # the tooth's size only where there is tooth to read (0: none read)
+    out["grain_scale"] = _grain_scale(lagged) if out["grain"] >= GRAINY else 0.0
     out["whole"] = float(len(whole))
     if len(whole) >= MIN_WHOLE:
         out.update(_end_readings(np.mean([p[0] for p in whole], axis=0), np.mean([p[1] for p in whole], axis=0)))
     return out
+
+
+def _grain_scale(lagged: np.ndarray) -> float:
+    """The paper tooth's size (px) from the pooled along-stroke autocorrelation of the darkness's
+    residual: where it falls to 1/e, over `GRAIN_SCALE_READ` (what the rasterized paper reads at
+    0.5–2 px; coarser tooth reads as about 3 px, as a stroke's own slow changes take it)."""
+    if lagged[1, 0] == 0 or lagged[0, 0] <= 0:
+        return 1.5
+    acf = (lagged[0] / np.maximum(lagged[1], 1)) / (lagged[0, 0] / lagged[1, 0])
+    below = np.flatnonzero(acf <= 1 / math.e)
+    if not len(below):
+        return float(GRAIN_LAGS) / GRAIN_SCALE_READ
+    i = int(below[0])
+    lag = (i - 1) + (acf[i - 1] - 1 / math.e) / max(acf[i - 1] - acf[i], 1e-12)
+    return float(lag) / GRAIN_SCALE_READ
 
 
 def _end_readings(dark: np.ndarray, wide: np.ndarray) -> dict[str, float]:
@@ -396,6 +427,7 @@ CALIBRATION: dict[str, tuple[str, float, float]] = {
     "curvature": ("step", 5.0, 0.05),
     "waviness": ("step", 5.0, 0.02),
     "grain": ("step", 20.0, 0.25),
+    "grain_scale": ("ratio", 1.0, 1.6),
     "pressure": ("step", 3.0, 0.2),
 }
 TOLERANCE = {
@@ -408,6 +440,7 @@ TOLERANCE = {
     "curvature": 0.005,
     "waviness": 0.003,
     "grain": 0.01,
+    "grain_scale": 0.15,  # of the log
     "pressure": 0.03,
 }
 #: How close the crossing family's share of a generated tone must come to its sample's.
@@ -436,7 +469,7 @@ def _readable(key: str, sample: dict[str, float]) -> bool:
     edge all along, and its core lightens where it narrows)."""
     if key in SHAPE_KEYS:
         return bool(sample["separate"])
-    if key == "grain":
+    if key in ("grain", "grain_scale"):
         return sample["grain"] >= GRAINY
     if key in END_KEYS:
         if sample["whole"] < MIN_WHOLE:
@@ -452,7 +485,7 @@ def mismatch(sample: dict[str, float], result: dict[str, float]) -> float:
     `TOLERANCE` units, each at most `MISMATCH_CAP`, summed (the calibration's own measure, not the style distance)."""
     total = 0.0
     for key, tol in TOLERANCE.items():
-        if not _readable(key, sample):
+        if not _readable(key, sample) or (key == "grain_scale" and result["grain_scale"] <= 0):
             continue
         if CALIBRATION[key][0] == "ratio":
             d = math.log(max(result[key], 1e-6) / max(sample[key], 1e-6))
@@ -492,6 +525,7 @@ def first_guess(e: dict[str, float], n: int, L: float) -> StrokeStyle:
             pressure=0.3,
             pressure_shape=_clip(e["pressure_shape"], "pressure_shape") if _readable("pressure_shape", e) else 0.0,
             grain=0.0,
+            grain_scale=_clip(e["grain_scale"], "grain_scale") if _readable("grain_scale", e) else 1.5,
             patch_size=e["patch_size"] if patchy else 0.0,
             patch_spread=_clip(1.5 * e["patch_turn"], "patch_spread") if patchy else 0.0,
         ),
@@ -512,8 +546,8 @@ def corrected(style: StrokeStyle, sample: dict[str, float], result: dict[str, fl
     values = {}
     for key, (how, slope, limit) in CALIBRATION.items():
         v = getattr(style, key)
-        if not _readable(key, sample):
-            continue
+        if not _readable(key, sample) or (key == "grain_scale" and result["grain_scale"] <= 0):
+            continue  # (no tooth read in the generated tone yet: its size is not there to compare)
         if how == "ratio":
             r = (max(sample[key], 1e-6) / max(result[key], 1e-6)) ** (slope * DAMPING)
             v *= min(max(r, 1.0 / limit), limit)
@@ -581,7 +615,7 @@ class FitResult:
         """The settings file's keys: the lightest sample's style in ``[stroke]``, the schedule's
         angles and layer starts, and for several samples their tones as the ladder (a command
         line's ``--ladder``/``--tones`` win) and each one's style as a ``[[tone_stroke]]``."""
-        from tamkit.generate.config import TamConfig
+        from tamkit.generate.config import PAPER_PARAMETERS, TamConfig
 
         def rounded(style: StrokeStyle) -> dict[str, Any]:
             values = style.to_dict()
@@ -604,7 +638,8 @@ class FitResult:
             entries = []
             for L, style in sorted(zip(values["ladder"], self._lightest_first(), strict=True), key=lambda e: -e[0]):
                 own = rounded(style)
-                entries.append({"L": L, **{k: v for k, v in own.items() if v != base[k] and k not in ("grain",)}})
+                own = {k: v for k, v in own.items() if v != base[k] and k not in PAPER_PARAMETERS}
+                entries.append({"L": L, **own})
             values["tone_stroke"] = entries
         TamConfig.from_dict(values)  # what is written must read back
         return values
@@ -733,7 +768,8 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
     cross, layer_from = _crossing(estimates, Ls, float(lightest["angle"]))
     styles = [first_guess(e, min(s.luminance.shape), s.L) for e, s in zip(estimates, samples, strict=True)]
     if len(samples) > 1:  # the paper is one sheet under every tone
-        styles = [dataclasses.replace(st, grain=styles[int(np.argmax(Ls))].grain) for st in styles]
+        paper = styles[int(np.argmax(Ls))]
+        styles = [dataclasses.replace(st, grain=paper.grain, grain_scale=paper.grain_scale) for st in styles]
     firsts = list(styles)
     angle = float(lightest["angle"])
     # one crossed sample: where its crossing layer starts is calibrated too
@@ -778,8 +814,14 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
         ]
         if len(samples) > 1:
             grain = float(np.mean([st.grain for st in styles]))
+            scale = float(np.exp(np.mean([np.log(st.grain_scale) for st in styles])))
             styles = [
-                dataclasses.replace(st, grain=grain, cross_weight=_mix(st.cross_weight, w, g) if m else st.cross_weight)
+                dataclasses.replace(
+                    st,
+                    grain=grain,
+                    grain_scale=scale,
+                    cross_weight=_mix(st.cross_weight, w, g) if m else st.cross_weight,
+                )
                 for st, w, g, m in zip(styles, wanted, got, mixed, strict=True)
             ]
         if crossed and share < estimates[0]["second_share"] - SHARE_TOLERANCE and start > 1:

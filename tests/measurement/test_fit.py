@@ -188,6 +188,19 @@ def test_tapers_and_pressure_are_left_at_the_pencils_where_strokes_are_too_thin_
     assert (style.taper_start, style.taper_end) == (0.15, 0.25)
 
 
+@pytest.mark.parametrize("scale", [0.5, 1.0, 2.0])
+def test_the_fit_recovers_the_paper_tooths_size(scale):
+    truth = dataclasses.replace(STYLES["charcoal"], grain=0.6, grain_scale=scale)
+    fitted = fit_samples([drawn(truth, tone=0)]).style
+    assert fitted.grain > 0.3
+    assert 1 / 1.5 < fitted.grain_scale / scale < 1.5
+
+
+def test_smooth_ink_gets_no_paper_tooth():
+    fitted = fit_samples([drawn(dataclasses.replace(STYLES["charcoal"], grain=0.0), tone=0)]).style
+    assert fitted.grain == 0.0 and fitted.grain_scale == StrokeStyle().grain_scale
+
+
 @pytest.mark.parametrize("darkness", [0.7, 0.9])
 def test_the_calibration_recovers_the_ink_darkness(darkness):
     fitted = fit_samples([_generated(1, style=StrokeStyle(darkness=darkness, darkness_jitter=0.05))]).style
