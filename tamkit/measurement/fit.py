@@ -19,6 +19,11 @@ images with code of its own and never sees the parameters:
   the distance at the skeleton the jitter;
   the luminance on the skeleton gives the ink's darkness and its variation (``core_spread``:
   the variation in code values);
+- **bend, waves, tapers, pressure, lean, grain**: the skeleton's simple pieces (`_pieces`): a
+  parabola across each (bend, waves); the whole strokes' mean darkness and width profiles, start
+  to end, in the frame of the main family's angle in [−90°, 90°) (`_end_readings`); the
+  darkness's fine variation along the pieces and, where there is grain, its size
+  (`_grain_scale`); each fitted only where the sample shows it (`_readable`);
 - **many strokes**: when the ink would take more than 6,000 strokes of that size, ``batch``.
 
 The rule for darker tones: the sample's main family is the direction schedule's hatching
@@ -57,8 +62,8 @@ SEPARATE_INK = 0.45
 LONG_PIECES = 0.5
 #: Read only from a sample whose strokes are apart (`SEPARATE_INK`).
 SHAPE_KEYS = ("curvature", "waviness")
-#: What is read at whole strokes' ends, and the tapers among them, which the distance transform
-#: resolves only on strokes this wide (px): a 2 px stroke's skeleton is 1 px from its edge all along.
+#: What is read at whole strokes' ends; the tapers and pressure only on strokes this wide (px),
+#: which the distance transform resolves (a 2 px stroke's skeleton is 1 px from its edge all along).
 END_KEYS = ("taper_start", "taper_end", "pressure", "pressure_shape")
 END_WIDTH = 2.5
 #: A lean reading smaller than this is what strokes drawn without one read (−0.07 to 0.07).
@@ -74,11 +79,11 @@ MANY_STROKES = 6000
 #: Stretches of a whole stroke's profile, and the whole strokes (both ends the skeleton's own) the
 #: tapers, pressure and lean are read from at least.
 END_BINS = 20
+MIN_WHOLE = 6
 #: Lags (px) of the grain's along-stroke autocorrelation, and how many times its scale the
 #: distance to 1/e reads (1.4–1.7 on the rasterized paper at 0.5–2 px).
 GRAIN_LAGS = 16
 GRAIN_SCALE_READ = 1.5
-MIN_WHOLE = 6
 
 
 def _circ_mean(angles: np.ndarray, weights: np.ndarray) -> float:
