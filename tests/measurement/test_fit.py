@@ -182,9 +182,9 @@ def test_a_stroke_drawn_right_to_left_is_fitted_as_the_same_stroke_left_to_right
 
 
 def test_tapers_and_pressure_are_left_at_the_pencils_where_strokes_are_too_thin_to_show_them():
-    e = estimate(drawn(StrokeStyle(**{**_ENDS, "width": 2.0, "taper_start": 0.5}), tone=0))
-    assert e["whole"] >= 6  # whole strokes are there; their ends are not resolved
-    style = fit_samples([drawn(StrokeStyle(**{**_ENDS, "width": 2.0, "taper_start": 0.5}), tone=0)]).style
+    sample = drawn(StrokeStyle(**{**_ENDS, "width": 2.0, "taper_start": 0.5}), tone=0)
+    assert estimate(sample)["whole"] >= 6  # whole strokes are there; their ends are not resolved
+    style = fit_samples([sample]).style
     assert (style.taper_start, style.taper_end) == (0.15, 0.25)
 
 
