@@ -239,8 +239,8 @@ def fit_files(paths: list[Path], out: Path, force: bool = False) -> FitReport:
     from tamkit.colour import linear_to_code
     from tamkit.io.images import encode_png
     from tamkit.io.settings_file import to_toml
-    from tamkit.measurement.fit import default_tones, estimate, fit_samples, generated_tones
-    from tamkit.measurement.samples import Sample, read_sample
+    from tamkit.measurement.fit import default_tones, fit_samples
+    from tamkit.measurement.samples import read_sample
     from tamkit.measurement.style import style_distance, style_stats
 
     out = Path(out)
@@ -250,16 +250,16 @@ def fit_files(paths: list[Path], out: Path, force: bool = False) -> FitReport:
     samples = [read_sample(p) for p in paths]
     fit = fit_samples(samples)
     rows, pictures = [], []
-    tones = zip(samples, fit.estimates, generated_tones(fit), default_tones(samples), strict=True)
-    for sample, est, (fitted, crop), (default, _) in tones:
+    # the calibration's kept round: its tones, and their estimates (measured as the samples were)
+    tones = zip(samples, fit.estimates, fit.generated, fit.results, default_tones(samples), strict=True)
+    for sample, est, (fitted, crop), result, (default, _) in tones:
         target = style_stats(crop)
-        result = Sample(sample.name, fitted, (1.0, 1.0, 1.0), sample.L)
         rows.append(
             {
                 "sample": sample.name,
                 "L": sample.L,
                 "estimates": est,
-                "result": estimate(result, direction=est["angle"]),
+                "result": result,
                 "default": style_distance(target, style_stats(default)),
                 "fitted": style_distance(target, style_stats(fitted)),
             }

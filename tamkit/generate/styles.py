@@ -109,7 +109,7 @@ class StrokeStyle:
         in the candidates: 1 draws them evenly, 0 only the first (the hatching direction), 9 nine
         crossing candidates to one hatching candidate. The best of each round is kept, so the
         kept strokes' mix follows but is not the same. The first tone of a layer draws that layer
-        alone either way.
+        alone either way, unless the config's ``layer_alone`` is off.
     batch : int
         Strokes taken from each round of candidates, best first, 1 to 64 (1 = one per round, as
         Praun et al.). Styles of many small strokes (stipple, sketchy patches) draw several per

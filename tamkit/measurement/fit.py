@@ -485,12 +485,18 @@ def _readable(key: str, sample: dict[str, float]) -> bool:
     return True
 
 
+def _compared(key: str, sample: dict[str, float], result: dict[str, float]) -> bool:
+    """Whether a generated tone's ``key`` is compared with its sample's: where the sample shows it
+    (`_readable`); the tooth's size only once the generated tone shows tooth too."""
+    return _readable(key, sample) and (key != "grain_scale" or result["grain_scale"] > 0)
+
+
 def mismatch(sample: dict[str, float], result: dict[str, float]) -> float:
     """How far a generated tone's estimates are from its sample's: the squared differences in
     `TOLERANCE` units, each at most `MISMATCH_CAP`, summed (the calibration's own measure, not the style distance)."""
     total = 0.0
     for key, tol in TOLERANCE.items():
-        if not _readable(key, sample) or (key == "grain_scale" and result["grain_scale"] <= 0):
+        if not _compared(key, sample, result):
             continue
         if CALIBRATION[key][0] == "ratio":
             d = math.log(max(result[key], 1e-6) / max(sample[key], 1e-6))
@@ -551,8 +557,8 @@ def corrected(style: StrokeStyle, sample: dict[str, float], result: dict[str, fl
     values = {}
     for key, (how, slope, limit) in CALIBRATION.items():
         v = getattr(style, key)
-        if not _readable(key, sample) or (key == "grain_scale" and result["grain_scale"] <= 0):
-            continue  # (no tooth read in the generated tone yet: its size is not there to compare)
+        if not _compared(key, sample, result):
+            continue
         if how == "ratio":
             r = (max(sample[key], 1e-6) / max(result[key], 1e-6)) ** (slope * DAMPING)
             v *= min(max(r, 1.0 / limit), limit)
@@ -610,6 +616,9 @@ class FitResult:
     samples: list[Sample] = field(default_factory=list)
     estimates: list[dict[str, float]] = field(default_factory=list)  # per sample
     mismatches: list[float] = field(default_factory=list)  # the calibration's, per round
+    # the kept round's tones (`generated_tones` at seed 0) and their estimates, per sample
+    generated: list[tuple[np.ndarray, np.ndarray]] = field(default_factory=list, repr=False, compare=False)
+    results: list[dict[str, float]] = field(default_factory=list, repr=False, compare=False)
 
     @property
     def style(self) -> StrokeStyle:
@@ -788,7 +797,7 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
         first = FitResult(styles, angle, cross, layer_from, list(samples), estimates)
         directions = first.config().directions
         mixed = [len(directions[k]) > 1 for k in first.tones()]
-    best: tuple[float, list[StrokeStyle], tuple[float, ...]] | None = None
+    best: tuple[float, list[StrokeStyle], tuple[float, ...], list, list] | None = None
     history = []
     for r in range(rounds + 1):
         fit = FitResult(styles, angle, cross, layer_from, list(samples), estimates)
@@ -810,7 +819,7 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
             total += min(((share - e["second_share"]) / SHARE_TOLERANCE) ** 2, MISMATCH_CAP)
         history.append(total)
         if best is None or total < best[0]:
-            best = (total, fit.styles, layer_from)
+            best = (total, fit.styles, layer_from, tones, results)
         if r == rounds:
             break
         styles = [
@@ -832,4 +841,4 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
         if crossed and share < estimates[0]["second_share"] - SHARE_TOLERANCE and start > 1:
             start -= 1
             layer_from = (_crossing_start(ladder, tone, start, Ls[0]), *layer_from[1:])
-    return FitResult(best[1], angle, cross, best[2], list(samples), estimates, history)
+    return FitResult(best[1], angle, cross, best[2], list(samples), estimates, history, best[3], best[4])
