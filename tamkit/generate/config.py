@@ -151,7 +151,9 @@ class TamConfig:
         1/32, 1/16 and 1/8 of the width).
     min_stroke_size : int, optional
         Smallest level that receives strokes, a power of two ≤ ``size``; smaller levels are area
-        averages in linear light. Default: 16, or ``size`` when smaller.
+        averages in linear light. Default: 16, or for wide strokes the smallest power of two
+        three times as wide as the widest stroke (`default_min_stroke_size`), or ``size`` when
+        smaller.
     angle, cross : float
         The default direction schedule's hatching direction and the crossing family's turn from
         it, degrees (`default_directions`; ignored when ``directions`` is given). `tamkit fit`
@@ -334,6 +336,29 @@ class TamConfig:
 # ---------------------------------------------------------------------------- checks
 
 
+#: The smallest level that takes strokes by default is at least this many times as wide as the
+#: widest stroke: strokes laid at a level any smaller can darken the next finer level past its
+#: target (each covers a smaller share of the finer level, but of its paper rather than of ink
+#: already there; docs/extreme-cases.md).
+WIDEST_STROKE_SHARE = 3
+#: ... and at least this (px).
+MIN_STROKE_SIZE = 16
+
+
+def default_min_stroke_size(style: StrokeStyle, tone_strokes: Sequence[tuple[float, StrokeStyle]] | None = None) -> int:
+    """The default ``min_stroke_size``: `MIN_STROKE_SIZE`, or the smallest power of two
+    `WIDEST_STROKE_SHARE` times as wide as the widest stroke of the style or any tone's own.
+
+    >>> default_min_stroke_size(style_named("pencil")), default_min_stroke_size(style_named("charcoal"))
+    (16, 32)
+    """
+    widest = max([style.widest] + [s.widest for _, s in tone_strokes or ()])
+    size = MIN_STROKE_SIZE
+    while size < WIDEST_STROKE_SHARE * widest:
+        size *= 2
+    return size
+
+
 def _resolve(given: dict[str, Any]) -> dict[str, Any]:
     """Checked, normalized field values (and the ladder's name) from the values given."""
     size = _checks.power_of_two("size", given["size"], *SIZE_RANGE)
@@ -373,7 +398,10 @@ def _resolve(given: dict[str, Any]) -> dict[str, Any]:
     candidates = _candidates(given["candidates"])
     scales = _checks.integer("goodness_scales", given["goodness_scales"], 0, 4)
     min_stroke = given["min_stroke_size"]
-    min_stroke = min(16, size) if min_stroke is None else _checks.power_of_two("min_stroke_size", min_stroke, 8, 8192)
+    if min_stroke is None:
+        min_stroke = min(default_min_stroke_size(style, tone_strokes), size)
+    else:
+        min_stroke = _checks.power_of_two("min_stroke_size", min_stroke, 8, 8192)
     if min_stroke > size:
         raise SettingError("min_stroke_size", f"{min_stroke} exceeds size {size}")
     return {

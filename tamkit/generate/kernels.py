@@ -20,6 +20,7 @@ import math
 import numba
 import numpy as np
 
+from tamkit.generate.styles import BLOB_WIDEN
 from tamkit.names import STROKE_COLUMN
 
 _jit = numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -41,8 +42,6 @@ _PRESSURE = STROKE_COLUMN["pressure"]
 _SHAPE = STROKE_COLUMN["pressure_shape"]
 _BLOB = STROKE_COLUMN["blob"]
 _WOBBLE = STROKE_COLUMN["width_wobble"]
-#: How much wider a blob makes the stroke where the pen lands, at full strength.
-BLOB_WIDEN = 0.6
 
 #: numpy's block size for pairwise summation (``PW_BLOCKSIZE`` in its ``loops_utils.h``).
 _PW_BLOCK = 128

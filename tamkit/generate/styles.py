@@ -47,6 +47,10 @@ MIN_PATCH = 0.02
 INTEGER_PARAMETERS = ("batch",)
 
 
+#: How much wider a blob makes the stroke where the pen lands, at full strength.
+BLOB_WIDEN = 0.6
+
+
 @dataclass(frozen=True)
 class StrokeStyle:
     """Parameters from which candidate strokes are drawn.
@@ -164,6 +168,12 @@ class StrokeStyle:
             raise SettingError(
                 "stroke.length_min", f"{self.length_min:g} exceeds stroke.length_max ({self.length_max:g})"
             )
+
+    @property
+    def widest(self) -> float:
+        """The widest a stroke of this style gets, px: the width at its jitter's top, widened by
+        the wobble and a full blob."""
+        return self.width * (1 + self.width_jitter) * (1 + self.width_wobble) * (1 + BLOB_WIDEN * self.blob)
 
     @classmethod
     def field_names(cls) -> list[str]:

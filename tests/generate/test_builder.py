@@ -207,3 +207,22 @@ def test_a_stroke_that_cannot_land_on_the_target_is_one_more_stroke():
     for k, tone in enumerate(tam.tones):
         for j, lv in enumerate(tone.levels):
             assert abs(measure_tone(lv.image).L - cfg.ladder[k]) <= 0.5, (k, j)
+
+
+@pytest.mark.parametrize("seed", [0, 2])  # 2.2 and 4.1 L* off with strokes down to 16 px
+def test_strokes_too_wide_for_the_small_levels_leave_them_to_area_averages(seed):
+    """Found fitting a jot-lib swatch (10 px strokes, a 128² set): strokes laid at the 16 px level
+    darkened the 32 px one 1.3 to 7 L* past its target, as they cover its paper where at 16 px
+    they covered ink. By default the smallest stroked level is three times the widest stroke."""
+    from tamkit.generate.styles import StrokeStyle
+
+    style = StrokeStyle(width=10.2, width_jitter=0.32, length_min=0.34, length_max=1.0, angle_jitter=6.7,
+                        darkness=1.0, darkness_jitter=0.0, curvature=0.027)  # fmt: skip
+    cfg = TamConfig(size=128, seed=seed, style=style, angle=-89.8, layer_from=[59.7, 23.9])
+    assert cfg.min_stroke_size == 64  # 3 × 10.2 × 1.32 = 40 px
+    tam = build_tam(cfg)
+    for k, tone in enumerate(tam.tones):
+        for j, lv in enumerate(tone.levels):
+            assert abs(measure_tone(lv.image).L - cfg.ladder[k]) <= 0.5, (k, j)
+    # what a given min_stroke_size asks for is kept
+    assert TamConfig(size=128, style=style, min_stroke_size=16).min_stroke_size == 16
