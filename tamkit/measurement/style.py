@@ -10,8 +10,9 @@ different" (`SCALES`), and their mean:
   (scikit-image), weighted by coherence (circular earth mover's distance; scale 15°);
 - ``width``: the mean stroke width, the ink's area over its skeleton's length (scikit-image)
   (ratio; scale: 1.5×);
-- ``correlation``: the along-stroke correlation length, where the autocorrelation along the
-  dominant direction falls to 1/e (ratio; scale 1.5×) — long strokes against short ones;
+- ``correlation``: the along-stroke correlation length, the area under the autocorrelation along
+  the dominant direction until it falls under 0.1 (ratio; scale 1.5×) — long strokes against
+  short ones;
 - ``spectrum``: the radially averaged power spectrum in five octave bands from 1/64 to 1/2
   cycles per pixel, normalised (RMS of the log10 difference; scale 0.3, a factor of 2 in power).
 
@@ -41,6 +42,8 @@ SCALES = {"histogram": 0.05, "orientation": 15.0, "width": math.log(1.5), "corre
 #: Octave bands of the power spectrum, cycles per pixel: 1/64 to 1/2, the same for every image
 #: size (a 128 px sample still has a few dozen coefficients in the lowest band).
 SPECTRUM_EDGES = 0.5 / 2.0 ** np.arange(5, -1, -1)
+#: The autocorrelation below which the correlation length stops summing it (its noise floor).
+CORRELATION_FLOOR = 0.1
 #: Orientation histogram bins over [0°, 180°).
 ORIENTATION_BINS = 36
 #: Structure tensor: derivative and integration scales, pixels.
@@ -132,13 +135,19 @@ def _autocorrelation(lum: np.ndarray) -> np.ndarray:
 
 
 def _correlation_length(ac: np.ndarray, direction_deg: float) -> float:
-    """Distance along ``direction_deg`` (x right, y down) where the autocorrelation first falls to 1/e."""
+    """The integral correlation length along ``direction_deg`` (x right, y down), px: the area
+    under the autocorrelation from lag 0 until it first falls under `CORRELATION_FLOOR`.
+
+    Not where it first falls to 1/e: along a crossed hatching the autocorrelation drops within a
+    stroke width (the crossing strokes) to a plateau near 1/e that falls slowly (the hatching's
+    own strokes), and where it first dips under 1/e is then chance — the same style read 2 px at
+    one seed and 11 px at the next. The area is as long as the strokes and changes smoothly with
+    the plateau."""
     h, w = ac.shape
     t = math.radians(direction_deg)
     ux, uy = math.cos(t), math.sin(t)
-    limit = min(h, w) // 2
-    prev = 1.0
-    for r in range(1, limit):
+    total = 1.0  # lag 0
+    for r in range(1, min(h, w) // 2):
         x, y = r * ux, r * uy
         x0, y0 = math.floor(x), math.floor(y)
         fx, fy = x - x0, y - y0
@@ -146,10 +155,10 @@ def _correlation_length(ac: np.ndarray, direction_deg: float) -> float:
         for dy, wy in ((0, 1 - fy), (1, fy)):
             for dx, wx in ((0, 1 - fx), (1, fx)):
                 v += wy * wx * ac[(y0 + dy) % h, (x0 + dx) % w]
-        if v <= 1 / math.e:
-            return (r - 1) + (prev - 1 / math.e) / max(prev - v, 1e-12)
-        prev = v
-    return float(limit)
+        if v < CORRELATION_FLOOR:
+            break
+        total += v
+    return total
 
 
 def _spectrum(lum: np.ndarray) -> np.ndarray:

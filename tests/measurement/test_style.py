@@ -76,3 +76,14 @@ def test_hand_drawn_samples_are_clearly_unlike_the_default_style():
         n = s.luminance.shape[0]
         default = tone(TamConfig(size=n, ladder=[min(99.0, s.L + 5), s.L]), 1)
         assert style_distance(style_stats(s.luminance), style_stats(default)).total > 1.0, path.name
+
+
+def test_the_correlation_length_of_a_crossed_tone_does_not_jump_between_seeds():
+    # along a crossed hatching the autocorrelation drops to a plateau near 1/e: where it first
+    # fell under 1/e read 2.0, 11.1 and 1.8 px for the default style at L* 44 and seeds 20–22
+    ladder = (93.0, 83.2, 71.9, 59.7, 44.3, 23.9)
+    lengths = []
+    for seed in (20, 21, 22):
+        tam = build_tam(TamConfig(size=256, ladder=ladder, seed=seed))
+        lengths.append(style_stats(srgb_to_linear(tam.tones[4].levels[0].image / 255.0)).correlation)
+    assert max(lengths) / min(lengths) < 1.5, lengths
