@@ -310,7 +310,9 @@ def _end_readings(dark: np.ndarray, wide: np.ndarray) -> dict[str, float]:
 
     def reach(w: np.ndarray) -> float:  # where the width first reaches 90 % of the middle's
         over = np.flatnonzero(w >= 0.9 * wmid)
-        i = int(over[0]) if len(over) else n // 2
+        if not len(over):  # never as wide as the middle before it: tapered all the way
+            return 0.5 / 0.684
+        i = int(over[0])
         if i == 0:
             return 0.0
         f = (0.9 * wmid - w[i - 1]) / max(w[i] - w[i - 1], 1e-9)
@@ -454,6 +456,11 @@ SHARE_TOLERANCE = 0.05
 #: taken (the estimates of a generated tone are noisy: a full step overshoots).
 ROUNDS = 4
 DAMPING = 0.7
+#: A drawn set's rounds are generated and estimated at this many seeds, what the calibration
+#: compares averaged over them: one seed's noise decided which round of the six tones was kept
+#: (one sample: a single seed; two were no closer, docs/styles.md).
+CALIBRATION_SEEDS = 2
+_AVERAGED = frozenset(CALIBRATION) | {"core_spread"}
 
 
 def _ink_code(darkness: float) -> float:
@@ -616,7 +623,7 @@ class FitResult:
     samples: list[Sample] = field(default_factory=list)
     estimates: list[dict[str, float]] = field(default_factory=list)  # per sample
     mismatches: list[float] = field(default_factory=list)  # the calibration's, per round
-    # the kept round's tones (`generated_tones` at seed 0) and their estimates, per sample
+    # the kept round's tones (`generated_tones` at the calibration's seed) and their estimates, per sample
     generated: list[tuple[np.ndarray, np.ndarray]] = field(default_factory=list, repr=False, compare=False)
     results: list[dict[str, float]] = field(default_factory=list, repr=False, compare=False)
 
@@ -761,13 +768,32 @@ def _mix(weight: float, wanted: float, got: float) -> float:
     return float(min(max(weight * min(max(odds, 0.1), 10.0) ** DAMPING, 0.01), 100.0))
 
 
-def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
+@dataclass(frozen=True)
+class _Round:
+    """One calibration round: its mismatch (and each sample's term), styles and layer starts, the
+    tones generated and their estimates, and the crossing shares they showed."""
+
+    total: float
+    terms: list[float]
+    styles: list[StrokeStyle]
+    layer_from: tuple[float, ...]
+    tones: list[tuple[np.ndarray, np.ndarray]]
+    results: list[dict[str, float]]
+    got: list[float]  # a drawn set: each tone's share of crossing strokes
+    share: float  # one crossed sample: its tone's share of the crossing family
+
+
+def fit_samples(samples: list[Sample], rounds: int = ROUNDS, seed: int = 0) -> FitResult:
     """Estimate a style from samples (one, or a drawn set: one per tone, each its own style).
 
     A first guess from each sample's estimates, then ``rounds`` of calibration: the fitted set is
-    generated at the samples' size and L*, each tone is estimated as its sample was (along the
-    sample's main family), and each style is corrected by what its estimates missed by
-    (`corrected`); the round whose tones match best (`mismatch`) is kept. One sample with two
+    generated at the samples' size and L* (at ``seed``; a drawn set at `CALIBRATION_SEEDS` seeds
+    from it), each tone is estimated as its sample was (along the sample's main family; the
+    seeds' estimates averaged), and each
+    style is corrected by what its estimates missed by (`corrected`); the round whose tones match
+    best (`mismatch`) is kept. A drawn set also tries each tone's own best round's style together
+    (the tones are nested, so they are generated and scored together once more), and keeps that
+    if it matches better. One sample with two
     families: the crossing layer starts at the sample's tone, and a tone lighter each round while
     the generated tone shows less of the crossing family than the sample (`SHARE_TOLERANCE`).
     A drawn set: each tone that draws from both layers gets its own ``cross_weight``, moved each
@@ -797,34 +823,52 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
         first = FitResult(styles, angle, cross, layer_from, list(samples), estimates)
         directions = first.config().directions
         mixed = [len(directions[k]) > 1 for k in first.tones()]
-    best: tuple[float, list[StrokeStyle], tuple[float, ...], list, list] | None = None
-    history = []
-    for r in range(rounds + 1):
+
+    def evaluated(styles: list[StrokeStyle], layer_from: tuple[float, ...]) -> _Round:
+        """Generate the fitted set, estimate each tone as its sample was, and score the match."""
         fit = FitResult(styles, angle, cross, layer_from, list(samples), estimates)
-        tones = generated_tones(fit)
+        seeded = [generated_tones(fit, seed + k) for k in range(CALIBRATION_SEEDS if len(samples) > 1 else 1)]
+        tones = seeded[0]
+        readings = [
+            [
+                estimate(Sample(s.name, lum, (1.0, 1.0, 1.0), s.L), direction=e["angle"])
+                for (lum, _), s, e in zip(ts, samples, estimates, strict=True)
+            ]
+            for ts in seeded
+        ]
+        # what the calibration compares is averaged over the seeds; the rest is the first seed's
         results = [
-            estimate(Sample(s.name, lum, (1.0, 1.0, 1.0), s.L), direction=e["angle"])
-            for (lum, _), s, e in zip(tones, samples, estimates, strict=True)
+            {k: float(np.mean([r[i][k] for r in readings])) if k in _AVERAGED else v for k, v in readings[0][i].items()}
+            for i in range(len(samples))
         ]
         terms = [mismatch(e, g) for e, g in zip(estimates, results, strict=True)]
+        got: list[float] = []
         if len(samples) > 1:
-            got = [_second_share(_tensor_orientation(lum), angle, angle + cross) for lum, _ in tones]
+            got = [
+                float(np.mean([_second_share(_tensor_orientation(ts[i][0]), angle, angle + cross) for ts in seeded]))
+                for i in range(len(samples))
+            ]
             for i in range(len(samples)):
                 if mixed[i]:
                     terms[i] += min(((got[i] - wanted[i]) / SHARE_TOLERANCE) ** 2, MISMATCH_CAP)
         total = float(np.mean(terms))
+        share = 0.0
         if crossed:
             e = estimates[0]
-            share = _second_share(_tensor_orientation(tones[0][0]), e["angle"], e["angle"] + e["cross"])
+            turn = (e["angle"], e["angle"] + e["cross"])
+            share = float(np.mean([_second_share(_tensor_orientation(ts[0][0]), *turn) for ts in seeded]))
             total += min(((share - e["second_share"]) / SHARE_TOLERANCE) ** 2, MISMATCH_CAP)
-        history.append(total)
-        if best is None or total < best[0]:
-            best = (total, fit.styles, layer_from, tones, results)
+        return _Round(total, terms, list(styles), layer_from, tones, results, got, share)
+
+    rounds_done: list[_Round] = []
+    for r in range(rounds + 1):
+        now = evaluated(styles, layer_from)
+        rounds_done.append(now)
         if r == rounds:
             break
         styles = [
             _width_held(corrected(st, e, g, n, s.L), first, e)
-            for st, first, e, g, s in zip(styles, firsts, estimates, results, samples, strict=True)
+            for st, first, e, g, s in zip(styles, firsts, estimates, now.results, samples, strict=True)
         ]
         if len(samples) > 1:
             grain = float(np.mean([st.grain for st in styles]))
@@ -836,9 +880,23 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS) -> FitResult:
                     grain_scale=scale,
                     cross_weight=_mix(st.cross_weight, w, g) if m else st.cross_weight,
                 )
-                for st, w, g, m in zip(styles, wanted, got, mixed, strict=True)
+                for st, w, g, m in zip(styles, wanted, now.got, mixed, strict=True)
             ]
-        if crossed and share < estimates[0]["second_share"] - SHARE_TOLERANCE and start > 1:
+        if crossed and now.share < estimates[0]["second_share"] - SHARE_TOLERANCE and start > 1:
             start -= 1
             layer_from = (_crossing_start(ladder, tone, start, Ls[0]), *layer_from[1:])
-    return FitResult(best[1], angle, cross, best[2], list(samples), estimates, history, best[3], best[4])
+    history = [done.total for done in rounds_done]
+    best = min(rounds_done, key=lambda done: done.total)
+    if len(samples) > 1:
+        # a drawn set: each tone's best round may differ from the best round of the whole set;
+        # the set of each tone's own best style (on the best round's paper) is tried once more
+        own = [min(rounds_done, key=lambda done, i=i: done.terms[i]).styles[i] for i in range(len(samples))]
+        paper = best.styles[0]
+        own = [dataclasses.replace(st, grain=paper.grain, grain_scale=paper.grain_scale) for st in own]
+        if own != best.styles:
+            composed = evaluated(own, best.layer_from)
+            history.append(composed.total)
+            best = min(best, composed, key=lambda done: done.total)
+    return FitResult(
+        best.styles, angle, cross, best.layer_from, list(samples), estimates, history, best.tones, best.results
+    )

@@ -15,7 +15,7 @@ from tamkit.generate.config import TamConfig
 from tamkit.generate.styles import STYLES, StrokeStyle
 from tamkit.io.images import write_png
 from tamkit.io.settings_file import read_toml
-from tamkit.measurement.fit import estimate, fit_samples
+from tamkit.measurement.fit import _end_readings, estimate, fit_samples
 from tamkit.measurement.samples import Sample, read_sample
 
 SHARED = Path(__file__).resolve().parents[3] / "shared" / "reference" / "jot-lib-hatching"
@@ -199,6 +199,13 @@ def test_the_fit_recovers_the_paper_tooths_size(scale):
 def test_smooth_ink_gets_no_paper_tooth():
     fitted = fit_samples([drawn(dataclasses.replace(STYLES["charcoal"], grain=0.0), tone=0)]).style
     assert fitted.grain == 0.0 and fitted.grain_scale == StrokeStyle().grain_scale
+
+
+def test_a_stroke_never_as_wide_at_its_start_as_in_its_middle_reads_as_tapered_to_the_middle():
+    wide = np.r_[np.full(10, 0.1), np.ones(3), np.full(7, 0.1)]  # widest just past the middle
+    readings = _end_readings(np.full(20, 0.8), wide)
+    assert readings["taper_start"] == pytest.approx(0.5 / 0.684)
+    assert 0 <= readings["taper_end"] <= 0.5 / 0.684
 
 
 @pytest.mark.parametrize("darkness", [0.7, 0.9])
