@@ -6,9 +6,11 @@ images with code of its own and never sees the parameters:
 
 - **stroke families**: OpenCV's line segment detector; segment angles weighted by length, the
   strongest direction, and a second one (a crossing family) when it holds at least 35 % of the
-  first's weight 30° or more away; the spread around them. A sparser crossing family (thin
-  strokes under a denser family give few segments of their own) from the structure tensor
-  (`_tensor_second`), and the crossing family's share of the two (``second_share``);
+  first's weight 30° or more away; the spread around them (the first guess). A sparser crossing
+  family (thin strokes under a denser family give few segments of their own) from the structure
+  tensor (`_tensor_second`), and the crossing family's share of the two (``second_share``); the
+  calibration matches that spread where strokes are apart, else the tensor's spread around the
+  main family (``angle_spread``, `_tensor_spread`);
 - **patches**: the same per block of a 4 × 4 grid — when blocks turn against each other by
   more than they spread inside, the sample is drawn in patches: their size and turn;
 - **length**: the runs of ink along the main family (the image turned by OpenCV; crossings do
@@ -55,6 +57,8 @@ SECOND_FAMILY_GAP = 30.0
 #: The structure tensor's integration scale (px) and the share of its weight that makes a second
 #: family (`_tensor_second`).
 TENSOR_SIGMA = 3.0
+#: The structure tensor's directions within this many degrees of the main family make its spread.
+TENSOR_SPREAD_WITHIN = 20.0
 TENSOR_SECOND_SHARE = 0.03
 #: Below this share of ink, strokes are apart enough to read their bend and waves.
 SEPARATE_INK = 0.45
@@ -126,10 +130,10 @@ def _families(angle: np.ndarray, weight: np.ndarray) -> list[float]:
     return fams
 
 
-def _tensor_orientation(lum: np.ndarray) -> np.ndarray:
-    """The stroke directions of the structure tensor (OpenCV's Sobel gradients, their products
-    smoothed over `TENSOR_SIGMA` px): a histogram over `_BINS` bins of [0, 180), weighted by
-    λ1 − λ2 (energy times coherence), summing to 1."""
+def _tensor_field(lum: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The structure tensor's stroke direction per pixel (degrees in [0, 180); OpenCV's Sobel
+    gradients, their products smoothed over `TENSOR_SIGMA` px) and its weight, λ1 − λ2 (energy
+    times coherence)."""
     import cv2
 
     f = lum.astype(np.float32)
@@ -137,9 +141,30 @@ def _tensor_orientation(lum: np.ndarray) -> np.ndarray:
     gy = cv2.Sobel(f, cv2.CV_32F, 0, 1, ksize=3, borderType=cv2.BORDER_REFLECT)
     jxx, jyy, jxy = (cv2.GaussianBlur(g, (0, 0), TENSOR_SIGMA) for g in (gx * gx, gy * gy, gx * gy))
     stroke = (0.5 * np.degrees(np.arctan2(2 * jxy, jxx - jyy)) + 90.0) % 180.0
-    hist, _ = np.histogram(stroke, bins=_BINS, range=(0, 180), weights=np.sqrt((jxx - jyy) ** 2 + 4 * jxy**2))
+    return stroke, np.sqrt((jxx - jyy) ** 2 + 4 * jxy**2)
+
+
+def _tensor_orientation(lum: np.ndarray) -> np.ndarray:
+    """The structure tensor's stroke directions (`_tensor_field`): a histogram over `_BINS` bins
+    of [0, 180), weighted, summing to 1."""
+    stroke, weight = _tensor_field(lum)
+    hist, _ = np.histogram(stroke, bins=_BINS, range=(0, 180), weights=weight)
     total = float(hist.sum())
     return hist / total if total > 0 else np.full(_BINS, 1.0 / _BINS)
+
+
+def _tensor_spread(lum: np.ndarray, main: float) -> float:
+    """How far the structure tensor's directions (`_tensor_field`) stray from the main family's
+    (RMS, weighted, over those within `TENSOR_SPREAD_WITHIN`), degrees: the calibration's reading
+    of the strokes' angle spread. The segments' spread is not: in a dense crossed tone the segment
+    detector finds only fragments a few pixels long, whose angles follow the crossings more than
+    the strokes (hatch_4 read 4.1, 5.4, 4.5 and 7.2° for strokes drawn at ±1, 2, 4 and 7°)."""
+    stroke, weight = _tensor_field(lum)
+    off = _circ_diff(stroke, main)
+    near = np.abs(off) < TENSOR_SPREAD_WITHIN
+    if not near.any() or weight[near].sum() <= 0:
+        return 0.0
+    return float(np.sqrt(np.average(off[near] ** 2, weights=weight[near])))
 
 
 def _tensor_second(hist: np.ndarray, main: float) -> float | None:
@@ -396,6 +421,7 @@ def estimate(sample: Sample, direction: float | None = None) -> dict[str, float]
         "cross": float(_circ_diff(fams[1], fams[0])) if len(fams) > 1 else 90.0,
         "second_share": _second_share(tensor, fams[0], fams[1]) if len(fams) > 1 else 0.0,
         "angle_jitter": spread,
+        "angle_spread": _tensor_spread(lum, main),
         "length_min": runs["length_q40"] / n,
         "length_max": runs["length_q90"] / n,
         "width": width,
@@ -428,7 +454,7 @@ CALIBRATION: dict[str, tuple[str, float, float]] = {
     "width": ("ratio", 1.0, 1.4),
     "length_min": ("ratio", 1.0, 1.6),
     "length_max": ("ratio", 1.0, 1.6),
-    "angle_jitter": ("step", 1.0, 5.0),
+    "angle_jitter": ("tensor", 4.0, 5.0),
     "darkness": ("code", 1.0, 40.0),
     "darkness_jitter": ("spread", 1.0, 0.1),
     "curvature": ("step", 5.0, 0.05),
@@ -441,7 +467,7 @@ TOLERANCE = {
     "width": 0.1,  # of the log
     "length_min": 0.15,
     "length_max": 0.15,
-    "angle_jitter": 1.5,
+    "angle_jitter": 0.15,  # degrees of the tensor's spread (``angle_spread``; else `SEGMENT_ANGLE`)
     "darkness": 4.0,  # code values of the ink's luminance
     "darkness_jitter": 4.0,  # code values: the ink's spread (``core_spread``)
     "curvature": 0.005,
@@ -450,6 +476,11 @@ TOLERANCE = {
     "grain_scale": 0.15,  # of the log
     "pressure": 0.03,
 }
+#: Where strokes are apart (``separate``) the segments are whole strokes, and their spread
+#: (``angle_jitter``) is the strokes' tilt, where the tensor's also takes in a hand's wavering
+#: along each line; in patches the tensor's is mostly the patches' turns. There the segments'
+#: spread is matched: its slope and tolerance, degrees.
+SEGMENT_ANGLE = (1.0, 1.5)
 #: How close the crossing family's share of a generated tone must come to its sample's.
 SHARE_TOLERANCE = 0.05
 #: Rounds of generate, measure, correct after the first guess, and the share of each correction
@@ -460,7 +491,7 @@ DAMPING = 0.7
 #: compares averaged over them: one seed's noise decided which round of the six tones was kept
 #: (one sample: a single seed; two were no closer, docs/styles.md).
 CALIBRATION_SEEDS = 2
-_AVERAGED = frozenset(CALIBRATION) | {"core_spread"}
+_AVERAGED = frozenset(CALIBRATION) | {"core_spread", "angle_spread"}
 
 
 def _ink_code(darkness: float) -> float:
@@ -492,6 +523,15 @@ def _readable(key: str, sample: dict[str, float]) -> bool:
     return True
 
 
+def _angle_reading(sample: dict[str, float]) -> tuple[str, float, float]:
+    """What the angle spread is calibrated by: the reading's key, its slope and its tolerance —
+    the structure tensor's spread (``angle_spread``) where strokes merge, else the segments'
+    (`SEGMENT_ANGLE`)."""
+    if sample["patch_size"] > 0 or sample["separate"]:
+        return "angle_jitter", *SEGMENT_ANGLE
+    return "angle_spread", CALIBRATION["angle_jitter"][1], TOLERANCE["angle_jitter"]
+
+
 def _compared(key: str, sample: dict[str, float], result: dict[str, float]) -> bool:
     """Whether a generated tone's ``key`` is compared with its sample's: where the sample shows it
     (`_readable`); the tooth's size only once the generated tone shows tooth too."""
@@ -505,7 +545,10 @@ def mismatch(sample: dict[str, float], result: dict[str, float]) -> float:
     for key, tol in TOLERANCE.items():
         if not _compared(key, sample, result):
             continue
-        if CALIBRATION[key][0] == "ratio":
+        if CALIBRATION[key][0] == "tensor":
+            reading, _, tol = _angle_reading(sample)
+            d = result[reading] - sample[reading]
+        elif CALIBRATION[key][0] == "ratio":
             d = math.log(max(result[key], 1e-6) / max(sample[key], 1e-6))
         elif CALIBRATION[key][0] == "code":
             d = _ink_code(result[key]) - _ink_code(sample[key])
@@ -566,7 +609,10 @@ def corrected(style: StrokeStyle, sample: dict[str, float], result: dict[str, fl
         v = getattr(style, key)
         if not _compared(key, sample, result):
             continue
-        if how == "ratio":
+        if how == "tensor":
+            reading, slope, _ = _angle_reading(sample)
+            v += min(max(DAMPING * slope * (sample[reading] - result[reading]), -limit), limit)
+        elif how == "ratio":
             r = (max(sample[key], 1e-6) / max(result[key], 1e-6)) ** (slope * DAMPING)
             v *= min(max(r, 1.0 / limit), limit)
         elif how == "spread":  # the ink's spread in code values, through the codes' slope at its darkness

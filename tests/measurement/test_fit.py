@@ -67,9 +67,15 @@ def test_a_fit_is_at_least_twice_as_close_to_a_drawn_sample_as_the_default(path)
 
     fit = fit_of(path)
     sample = fit.samples[0]
-    [(fitted, crop)], [(default, _)] = generated_tones(fit, seed=1), default_tones([sample], seed=1)
-    target = style_stats(crop)
-    assert 2 * style_distance(target, style_stats(fitted)).total <= style_distance(target, style_stats(default)).total
+    # as docs/styles.md judges: the mean over three seeds the calibration never generated (a
+    # tone's look varies by seed; the calibration kept the round its own seed-0 tone matched best)
+    fitted_d, default_d = [], []
+    for seed in (20, 21, 22):
+        [(fitted, crop)], [(default, _)] = generated_tones(fit, seed), default_tones([sample], seed)
+        target = style_stats(crop)
+        fitted_d.append(style_distance(target, style_stats(fitted)).total)
+        default_d.append(style_distance(target, style_stats(default)).total)
+    assert 2 * np.mean(fitted_d) <= np.mean(default_d)
 
 
 @pytest.mark.skipif(not SHARED.is_dir(), reason="the hand-drawn samples are in ../shared")
@@ -302,3 +308,12 @@ def test_an_unreadable_sample_is_one_line(run_cli, tmp_path):
     (tmp_path / "x.jpg").write_bytes(b"\xff\xd8 not a jpeg")
     r = run_cli("fit", tmp_path / "x.jpg", "--out", tmp_path / "o.toml")
     assert r.code == 2 and r.err.count("\n") == 1 and not (tmp_path / "o.toml").exists()
+
+
+@pytest.mark.parametrize("tone, jitter", [(2, 6.0), (3, 1.0), (3, 6.0)])
+def test_the_angle_spread_of_a_dense_tone_is_recovered(tone, jitter):
+    # in dense tones (L* 72 and 60, the second crossed) the segment detector finds fragments whose
+    # angles follow the neighbours and crossings (±6° strokes fitted as ±4.0° when the segments'
+    # spread was matched); the calibration matches the structure tensor's spread instead
+    sample = _generated(tone, style=StrokeStyle(angle_jitter=jitter))
+    assert abs(fit_samples([sample]).style.angle_jitter - jitter) < 1.5
