@@ -5,8 +5,8 @@
 Each built-in style draws a set at ``--size`` (seed 11, hatching turned to 25° so that even the
 pencil's own tones differ from the default's); each of the chosen tones is fitted alone, as a
 drawn sample would be, and the style distance (`tamkit.measurement.style`) of the default
-style's and of the fitted style's tone at the sample's L* and size is the mean over seeds 0 and
-1. A self-check of the estimator and calibration on samples whose style is known: a fit that
+style's and of the fitted style's tone at the sample's L* and size is the mean over seeds 20 and
+21 (`SEEDS`). A self-check of the estimator and calibration on samples whose style is known: a fit that
 comes out no closer than the default is a failure of the fit, not of the sample. Prints one
 row per style and tone, with the fit's time (docs/styles.md quotes the table).
 """
@@ -27,7 +27,9 @@ from tamkit.measurement.fit import default_tones, fit_samples, generated_tones
 from tamkit.measurement.samples import Sample
 from tamkit.measurement.style import style_distance, style_stats
 
-SEEDS = (0, 1)
+#: Judged on tones of seeds the calibration never generated (it keeps the round whose seed-0
+#: tone matched best, so that tone would flatter it).
+SEEDS = (20, 21)
 
 
 def main() -> None:

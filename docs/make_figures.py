@@ -263,8 +263,10 @@ def style_figures() -> None:
         write_rgb(IMAGES / f"style_{name}.png", row)
 
 
-#: Seeds each distance in docs/styles.md's table is averaged over (a tone's look varies by seed).
-TABLE_SEEDS = (0, 1, 2)
+#: Seeds each distance in docs/styles.md's table is averaged over (a tone's look varies by seed):
+#: none the calibration generated (0, and 1 for a drawn set), whose tones its kept round was
+#: chosen by — judged on them, a fit looked closer than on any other seed.
+TABLE_SEEDS = (20, 21, 22)
 
 
 def _set_picture(pairs: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
@@ -313,11 +315,11 @@ def style_table() -> None:
                 for j, image in enumerate((default, fitted)):
                     for k, v in style_distance(target, style_stats(image)).components.items():
                         sums[i][j][k] += v / len(TABLE_SEEDS)
-                if seed == 0 and len(group) == 1 and group[0].parent.name == "jot-lib-hatching":
+                if seed == TABLE_SEEDS[0] and len(group) == 1 and group[0].parent.name == "jot-lib-hatching":
                     gap = np.full((crop.shape[0], 8), 255, np.uint8)
                     pic = np.hstack([linear_to_code(crop), gap, linear_to_code(fitted)]).astype(np.uint8)
                     write_png(IMAGES / f"fit_{group[0].stem}.png", pic)
-            if seed == 0 and len(group) > 1:  # a drawn set: its samples over the fitted set's tones
+            if seed == TABLE_SEEDS[0] and len(group) > 1:  # a drawn set: its samples over the fitted set's tones
                 write_png(IMAGES / "fit_reference_set.png", _set_picture(generated_tones(fit, seed)))
         out = []
         for path, sample, (d, f) in zip(group, samples, sums, strict=True):
