@@ -422,6 +422,7 @@ def fit(samples: tuple[Path, ...], out: Path, force: bool, quiet: bool) -> None:
         "cross",
         "second_share",
         "angle_jitter",
+        "angle_spread",
         "length_min",
         "length_max",
         "width",

@@ -835,11 +835,10 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS, seed: int = 0) -> F
     A first guess from each sample's estimates, then ``rounds`` of calibration: the fitted set is
     generated at the samples' size and L* (at ``seed``; a drawn set at `CALIBRATION_SEEDS` seeds
     from it), each tone is estimated as its sample was (along the sample's main family; the
-    seeds' estimates averaged), and each
-    style is corrected by what its estimates missed by (`corrected`); the round whose tones match
-    best (`mismatch`) is kept. A drawn set also tries each tone's own best round's style together
-    (the tones are nested, so they are generated and scored together once more), and keeps that
-    if it matches better. One sample with two
+    seeds' estimates averaged), and each style is corrected by what its estimates missed by
+    (`corrected`); the round whose tones match best (`mismatch`) is kept. A drawn set also tries
+    each tone's own best round's style together (the tones are nested, so they are generated and
+    scored together once more), and keeps that if it matches better. One sample with two
     families: the crossing layer starts at the sample's tone, and a tone lighter each round while
     the generated tone shows less of the crossing family than the sample (`SHARE_TOLERANCE`).
     A drawn set: each tone that draws from both layers gets its own ``cross_weight``, moved each
