@@ -4,8 +4,8 @@ calibration seeds, each judged on tones of seeds the calibration never saw.
     python benchmarks/fit_seed_spread.py [--calibration 0,5,9] [--judge 20,21,22]
 
 `fit_samples` generates its calibration rounds at a seed (``seed``; a drawn set at that seed and
-the next); the style it keeps is then judged here by the style distance
-(`tamkit.measurement.style`) of the default style's and the fitted style's tones at the
+the next ones, `CALIBRATION_SEEDS` in all); the style it keeps is then judged here by the style
+distance (`tamkit.measurement.style`) of the default style's and the fitted style's tones at the
 ``--judge`` seeds, disjoint from the calibration's. Each jot-lib swatch and each tone of the
 reference set is fitted alone, and the reference set as a set. Prints, per sample, the ratio
 default / fitted (mean over the judge seeds) at each calibration seed, and their minimum and
@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 from machine_info import machine
 
-from tamkit.measurement.fit import default_tones, fit_samples, generated_tones
+from tamkit.measurement.fit import CALIBRATION_SEEDS, default_tones, fit_samples, generated_tones
 from tamkit.measurement.samples import read_sample
 from tamkit.measurement.style import style_distance, style_stats
 
@@ -48,8 +48,9 @@ def main() -> None:
     args = ap.parse_args()
     calibration = [int(s) for s in args.calibration.split(",")]
     judge = [int(s) for s in args.judge.split(",")]
-    if set(calibration) & set(judge) or {c + 1 for c in calibration} & set(judge):
-        raise SystemExit("judge seeds must differ from the calibration's (a set's also uses the next seed)")
+    used = {c + k for c in calibration for k in range(CALIBRATION_SEEDS)}
+    if used & set(judge):
+        raise SystemExit(f"judge seeds must differ from the calibration's: {sorted(used)} (a drawn set's included)")
     drawn = sorted((SHARED / "jot-lib-hatching").glob("*.png"))
     reference = sorted((SHARED / "unity-book-hatch").glob("hatch_*.jpg"))
     if not drawn and not reference:

@@ -490,7 +490,7 @@ DAMPING = 0.7
 #: A drawn set's rounds are generated and estimated at this many seeds, what the calibration
 #: compares averaged over them: one seed's noise decided which round of the six tones was kept
 #: (one sample: a single seed; two were no closer, docs/styles.md).
-CALIBRATION_SEEDS = 2
+CALIBRATION_SEEDS = 3
 _AVERAGED = frozenset(CALIBRATION) | {"core_spread", "angle_spread"}
 
 
