@@ -489,7 +489,7 @@ ROUNDS = 4
 DAMPING = 0.7
 #: A drawn set's rounds are generated and estimated at this many seeds, what the calibration
 #: compares averaged over them: one seed's noise decided which round of the six tones was kept
-#: (one sample: a single seed; two were no closer, docs/styles.md).
+#: (one sample: a single seed; two were no closer, at twice the time: docs/styles.md).
 CALIBRATION_SEEDS = 3
 _AVERAGED = frozenset(CALIBRATION) | {"core_spread", "angle_spread"}
 
