@@ -144,22 +144,22 @@ def _tensor_field(lum: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return stroke, np.sqrt((jxx - jyy) ** 2 + 4 * jxy**2)
 
 
-def _tensor_orientation(lum: np.ndarray) -> np.ndarray:
-    """The structure tensor's stroke directions (`_tensor_field`): a histogram over `_BINS` bins
-    of [0, 180), weighted, summing to 1."""
-    stroke, weight = _tensor_field(lum)
+def _tensor_orientation(lum: np.ndarray, field: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
+    """The structure tensor's stroke directions (`_tensor_field`, or ``field`` when the caller
+    has it): a histogram over `_BINS` bins of [0, 180), weighted, summing to 1."""
+    stroke, weight = _tensor_field(lum) if field is None else field
     hist, _ = np.histogram(stroke, bins=_BINS, range=(0, 180), weights=weight)
     total = float(hist.sum())
     return hist / total if total > 0 else np.full(_BINS, 1.0 / _BINS)
 
 
-def _tensor_spread(lum: np.ndarray, main: float) -> float:
-    """How far the structure tensor's directions (`_tensor_field`) stray from the main family's
-    (RMS, weighted, over those within `TENSOR_SPREAD_WITHIN`), degrees: the calibration's reading
-    of the strokes' angle spread. The segments' spread is not: in a dense crossed tone the segment
-    detector finds only fragments a few pixels long, whose angles follow the crossings more than
-    the strokes (hatch_4 read 4.1, 5.4, 4.5 and 7.2° for strokes drawn at ±1, 2, 4 and 7°)."""
-    stroke, weight = _tensor_field(lum)
+def _tensor_spread(field: tuple[np.ndarray, np.ndarray], main: float) -> float:
+    """How far the structure tensor's directions (``field``, `_tensor_field`) stray from the main
+    family's (RMS, weighted, over those within `TENSOR_SPREAD_WITHIN`), degrees: the calibration's
+    reading of the strokes' angle spread. The segments' spread is not: in a dense crossed tone the
+    segment detector finds only fragments a few pixels long, whose angles follow the crossings more
+    than the strokes (hatch_4 read 4.1, 5.4, 4.5 and 7.2° for strokes drawn at ±1, 2, 4 and 7°)."""
+    stroke, weight = field
     off = _circ_diff(stroke, main)
     near = np.abs(off) < TENSOR_SPREAD_WITHIN
     if not near.any() or weight[near].sum() <= 0:
@@ -374,7 +374,8 @@ def estimate(sample: Sample, direction: float | None = None) -> dict[str, float]
     # the main family in [-90°, 90°): a stroke drawn left to right starts at its left end, as the
     # generator draws it at that angle (the along-stroke readings, start to end, are in that frame)
     fams[0] = float(_circ_diff(fams[0], 0.0))
-    tensor = _tensor_orientation(lum)
+    field = _tensor_field(lum)  # once: the families' histogram and the spread both read it
+    tensor = _tensor_orientation(lum, field)
     if len(fams) == 1:
         second = _tensor_second(tensor, fams[0])
         if second is not None:
@@ -421,7 +422,7 @@ def estimate(sample: Sample, direction: float | None = None) -> dict[str, float]
         "cross": float(_circ_diff(fams[1], fams[0])) if len(fams) > 1 else 90.0,
         "second_share": _second_share(tensor, fams[0], fams[1]) if len(fams) > 1 else 0.0,
         "angle_jitter": spread,
-        "angle_spread": _tensor_spread(lum, main),
+        "angle_spread": _tensor_spread(field, main),
         "length_min": runs["length_q40"] / n,
         "length_max": runs["length_q90"] / n,
         "width": width,
