@@ -52,8 +52,8 @@ def strokes_to_csv(strokes: np.ndarray) -> str:
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(STROKE_COLUMNS)
-    for row in strokes:
-        w.writerow([int(row[0]), int(row[1])] + [repr(float(v)) for v in row[2:]])
+    # str of a Python float is its shortest repr, which reads back exactly
+    w.writerows([int(row[0]), int(row[1]), *row[2:]] for row in np.asarray(strokes, dtype=np.float64).tolist())
     return buf.getvalue()
 
 

@@ -7,6 +7,9 @@ import numpy as np
 from tamkit.names import STROKE_COLUMN
 
 _NO_PAPER = np.zeros(0)
+#: Offsets drawn from the generator at a time: the same numbers as one draw per stroke (numpy's
+#: bounded integers take one draw per value), without a call into numpy per stroke.
+_OFFSET_BATCH = 4096
 
 
 class RandomPlacement:
@@ -28,6 +31,8 @@ class RandomPlacement:
         self._rng = np.random.default_rng(seed)
         self._image = np.ones(size * size, dtype=np.float32)
         self._done: list[np.ndarray] = []
+        self._offsets: list[int] = []
+        self._next = 0
 
     def add(self, tone: int, index: np.ndarray, factor: np.ndarray) -> None:
         """Draw one footprint (flat ``index``, ``factor`` as from `rasterize`) of a tone."""
@@ -35,7 +40,11 @@ class RandomPlacement:
             self._done.append(self._image.reshape(self.size, self.size).copy())
         from tamkit.generate import kernels  # compiled: a stipple set feeds tens of thousands
 
-        dy, dx = self._rng.integers(0, self.size, 2).tolist()
+        if self._next == len(self._offsets):
+            self._offsets = self._rng.integers(0, self.size, 2 * _OFFSET_BATCH).tolist()
+            self._next = 0
+        dy, dx = self._offsets[self._next], self._offsets[self._next + 1]
+        self._next += 2
         paper = self._deposit if self._deposit is not None else _NO_PAPER
         kernels.place(self._image, index, factor, dy, dx, self.size, paper)
 
