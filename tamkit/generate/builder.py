@@ -103,14 +103,17 @@ class _Levels:
 
     The images live end to end in the builder's flat ``float32`` buffer and are drawn into in
     place (the next tone starts from this one); the pyramid sums of every level live in one flat
-    ``float64`` buffer; the compiled kernels read both through the tables made here.
+    ``float64`` buffer; the compiled kernels read both through the tables made here. Sizes are
+    powers of two (the kernels divide by shifting).
     """
 
     def __init__(self, buffer: np.ndarray, offsets: list[int], sizes: list[int], scales: int):
+        if any(size & (size - 1) for size in sizes):
+            raise ValueError(f"level sizes must be powers of two, got {sizes}")
         self.buffer = buffer
         self.sizes = sizes
         self.offsets = offsets
-        self.totals = []
+        totals = []
         chosen = [sorted({min(size, c) for c in _PYRAMID[:scales]}, reverse=True) for size in sizes]
         # (pixels per cell, cells per side, offset into `sums`) per level and scale
         self.pyramids = np.zeros((len(sizes), max(1, scales), 3), dtype=np.int64)
@@ -118,13 +121,14 @@ class _Levels:
         parts, at = [], 0
         for m, (size, offset) in enumerate(zip(sizes, offsets, strict=True)):
             image = buffer[offset : offset + size * size]
-            self.totals.append(float(image.sum(dtype=np.float64)))
+            totals.append(float(image.sum(dtype=np.float64)))
             self.levels[m] = offset, size, len(chosen[m])
             for p, cells in enumerate(chosen[m]):
                 px = size // cells
                 parts.append(image.reshape(cells, px, cells, px).sum(axis=(1, 3), dtype=np.float64).ravel())
                 self.pyramids[m, p] = px, cells, at
                 at += cells * cells
+        self.totals = np.array(totals, dtype=np.float64)
         self.sums = np.concatenate(parts) if parts else np.zeros(1)
         self.scratch = np.zeros(max((c * c for c in _PYRAMID[:scales]), default=1))
 
@@ -143,6 +147,12 @@ class _Levels:
             self.buffer, self.offsets[m], self.sizes[m], index, factor, self.sums, pyramid, self.scratch
         )
         self.totals[m] -= removed
+
+    def add_finer(self, stroke: np.ndarray, m: int, deposit: np.ndarray, deposit_at: np.ndarray):
+        """Draw a stroke into every level finer than ``m`` and their pyramids (``deposit``: every
+        level's paper end to end, from ``deposit_at``); returns the finest level's footprint."""
+        tables = self.levels, self.sums, self.pyramids, self.scratch, self.totals
+        return kernels.draw_finer(stroke, m, self.buffer, *tables, deposit, deposit_at)
 
     def score(self, candidates: np.ndarray, m: int, axis: np.ndarray | None = None) -> np.ndarray:
         """Goodness of candidates drawn at level ``m``: how much tone they would add, per unit length.
@@ -251,6 +261,10 @@ class _Builder:
         self.deposit = deposit_maps(config.size, config.seed, style.grain, style.grain_scale, len(stroked)) or [
             None
         ] * len(stroked)
+        # the same end to end, for the compiled drawing into finer levels (empty: no paper)
+        papered = [d for d in self.deposit if d is not None]
+        self.deposit_flat = np.concatenate(papered) if papered else np.zeros(0)
+        self.deposit_at = np.cumsum([0] + [len(d) for d in papered], dtype=np.int64)
         self.axis = score_axis(config)
         self.strokes: list[np.ndarray] = []
         self.tones: list[Tone] = []
@@ -319,9 +333,8 @@ class _Builder:
         stroke[_COL["tone"]], stroke[_COL["level"]] = tone, m
         self.strokes.append(stroke)
         levels.add(m, idx, fac)
-        for j in reversed(range(m)):
-            idx, fac = rasterize(stroke, self.sizes[j], self.deposit[j])
-            levels.add(j, idx, fac)
+        if m > 0:
+            idx, fac = levels.add_finer(stroke, m, self.deposit_flat, self.deposit_at)
         if self.on_full_size is not None:
             self.on_full_size(tone, idx, fac)  # level 0's footprint: the last one drawn
 

@@ -1,5 +1,6 @@
-"""The builder's inner loops, compiled with numba: rasterizing a stroke, scoring candidates, and
-measuring and drawing a footprint into a level and its goodness pyramid.
+"""The builder's inner loops, compiled with numba: sampling candidates, rasterizing a stroke, scoring
+candidates, and measuring and drawing a footprint into a level and its goodness pyramid (into
+every finer level at once, as each accepted stroke is).
 
 Each kernel does exactly the floating-point operations, in exactly the order, of the numpy code it
 replaced (kept as the reference in ``tests/generate/test_kernels.py``), so a build gives the same
@@ -226,6 +227,27 @@ def rasterize(s, n, deposit):
 
 
 @_jit
+def merged(index, factor):
+    """A footprint with each repeated index once, its factors multiplied in footprint order (a band
+    larger than the image covers a pixel twice; numpy's stable sort and ``multiply.reduceat``)."""
+    m = len(index)
+    if m == 0:
+        return index, factor
+    order = np.argsort(index, kind="mergesort")  # stable
+    out_index = np.empty(m, dtype=np.int64)
+    out_factor = np.empty(m, dtype=np.float32)
+    k = -1
+    for i in range(m):
+        j = order[i]
+        if k >= 0 and index[j] == out_index[k]:
+            out_factor[k] = out_factor[k] * factor[j]
+        else:
+            k += 1
+            out_index[k], out_factor[k] = index[j], factor[j]
+    return out_index[: k + 1], out_factor[: k + 1]
+
+
+@_jit
 def gain(image, offset, area, index, factor):
     """Mean luminance a footprint would remove from the level at ``offset`` (``area`` pixels)."""
     m = len(index)
@@ -236,26 +258,39 @@ def gain(image, offset, area, index, factor):
 
 
 @_jit
+def _shift(v):
+    """The shift that divides a non-negative whole number by ``v``, a power of two."""
+    k = 0
+    while (1 << k) < v:
+        k += 1
+    return k
+
+
+@_jit
 def draw(image, offset, size, index, factor, sums, pyramid, scratch):
     """Multiply a footprint into a level and take what it removed off the level's pyramid cell
     sums (``pyramid``: that level's ``(pixels, cells, offset)`` rows, ``scratch``: zeros as long as
     the largest pyramid level, left zeroed). Returns the total reflectance removed."""
     m = len(index)
     removed = np.empty(m)
+    rows = np.empty(m, dtype=np.int64)
+    cols = np.empty(m, dtype=np.int64)
     for i in range(m):
         j = offset + index[i]
         before = image[j]
         after = before * factor[i]
         image[j] = after
         removed[i] = np.float64(before) - np.float64(after)
+        row = index[i] // size
+        rows[i] = row
+        cols[i] = index[i] - row * size
     touched = np.empty(m, dtype=np.int64)
     for p in range(pyramid.shape[0]):
         px, cells, base = pyramid[p, 0], pyramid[p, 1], pyramid[p, 2]
+        shift = _shift(px)
         count = 0
         for i in range(m):  # numpy.bincount: per cell, the removed values in footprint order
-            row = index[i] // size
-            col = index[i] - row * size
-            cell = (row // px) * cells + col // px
+            cell = (rows[i] >> shift) * cells + (cols[i] >> shift)
             if scratch[cell] == 0.0:
                 touched[count] = cell
                 count += 1
@@ -268,6 +303,24 @@ def draw(image, offset, size, index, factor, sums, pyramid, scratch):
 
 
 @_jit
+def draw_finer(stroke, m, image, levels, sums, pyramids, scratch, totals, deposit, deposit_at):
+    """Rasterize a stroke into each level finer than ``m`` (finest last) and `draw` it there,
+    taking what it removed off ``totals``; returns the finest level's footprint. ``levels`` and
+    ``pyramids`` as for `score`; ``deposit``: every level's paper share end to end, level ``j``'s
+    from ``deposit_at[j]`` to ``deposit_at[j + 1]`` (empty: no paper)."""
+    index = np.empty(0, dtype=np.int64)
+    factor = np.empty(0, dtype=np.float32)
+    for j in range(m - 1, -1, -1):
+        offset, size, scales = levels[j, 0], levels[j, 1], levels[j, 2]
+        paper = deposit[deposit_at[j] : deposit_at[j + 1]] if len(deposit) > 0 else deposit
+        index, factor, overlaps = rasterize(stroke, size, paper)
+        if overlaps:
+            index, factor = merged(index, factor)
+        totals[j] -= draw(image, offset, size, index, factor, sums, pyramids[j, :scales], scratch)
+    return index, factor
+
+
+@_jit
 def score(cands, t, image, levels, sums, pyramids, scale_weight):
     """Goodness of candidates (see ``tamkit.generate.builder._score``).
 
@@ -277,6 +330,15 @@ def score(cands, t, image, levels, sums, pyramids, scale_weight):
     k_count, points = cands.shape[0], t.shape[0]
     out = np.empty(k_count)
     acc = np.empty(points)
+    # per level and scale, its weight and the shift that divides by its cells' width (sizes and
+    # cells are powers of two: a mask takes the modulo, negative numbers too)
+    weights = np.empty((levels.shape[0], max(pyramids.shape[1], 1)))
+    shifts = np.zeros((levels.shape[0], max(pyramids.shape[1], 1)), dtype=np.int64)
+    for lv in range(levels.shape[0]):
+        for p in range(levels[lv, 2]):
+            px = pyramids[lv, p, 0]
+            weights[lv, p] = scale_weight / (px * px)
+            shifts[lv, p] = _shift(px)
     for k in range(k_count):
         ang = cands[k, _ANGLE]
         half = 0.5 * cands[k, _LENGTH]
@@ -296,15 +358,55 @@ def score(cands, t, image, levels, sums, pyramids, scale_weight):
             a = 0.0
             for lv in range(levels.shape[0]):
                 offset, size, scales = levels[lv, 0], levels[lv, 1], levels[lv, 2]
-                xi = np.int64(np.floor(x * size)) % size
-                yi = np.int64(np.floor(y * size)) % size
+                xi = np.int64(np.floor(x * size)) & (size - 1)
+                yi = np.int64(np.floor(y * size)) & (size - 1)
                 a += image[offset + yi * size + xi]
                 for p in range(scales):
-                    px, cells, base = pyramids[lv, p, 0], pyramids[lv, p, 1], pyramids[lv, p, 2]
-                    a += (scale_weight / (px * px)) * sums[base + (yi // px) * cells + xi // px]
+                    cells, base, sh = pyramids[lv, p, 1], pyramids[lv, p, 2], shifts[lv, p]
+                    a += weights[lv, p] * sums[base + (yi >> sh) * cells + (xi >> sh)]
             acc[i] = a
         out[k] = pairwise_sum(acc, 0, points)
     return out
+
+
+@_jit
+def candidates(u, dirs, cum, params, columns):
+    """Fill a ``(count, columns)`` stroke table from ``(count, 10)`` uniform numbers ``u`` (see
+    `tamkit.generate.strokes.sample_strokes`): ``dirs`` the directions (radians), ``cum`` their
+    cumulative weights (empty: all alike), ``params`` the style's numbers in `CANDIDATE_PARAMS`
+    order. Returns the table and each candidate's direction."""
+    count, nd = u.shape[0], dirs.shape[0]
+    aj, lmin, lmax, width, wjit = params[0], params[1], params[2], params[3], params[4]
+    dark, djit, curv, wavi, cycles = params[5], params[6], params[7], params[8], params[9]
+    s = np.zeros((count, columns))
+    pick = np.empty(count, dtype=np.int64)
+    for k in range(count):
+        if cum.shape[0] > 0:
+            j = 0
+            while j < cum.shape[0] and cum[j] <= u[k, 0]:  # numpy.searchsorted(side="right")
+                j += 1
+        else:
+            j = np.int64(u[k, 0] * nd)
+        j = min(j, nd - 1)
+        pick[k] = j
+        s[k, _CX] = u[k, 1]
+        s[k, _CY] = u[k, 2]
+        s[k, _ANGLE] = dirs[j] + aj * (2 * u[k, 3] - 1)
+        s[k, _LENGTH] = lmin + (lmax - lmin) * u[k, 4]
+        s[k, _WIDTH] = width * (1 + wjit * (2 * u[k, 5] - 1))
+        s[k, _DARK] = min(max(dark + djit * (2 * u[k, 6] - 1), 0.01), 1.0)
+        s[k, _BEND] = curv * (2 * u[k, 7] - 1)
+        s[k, _AMP] = wavi * u[k, 8]
+        s[k, _CYCLES] = cycles
+        s[k, _PHASE] = (2 * np.pi) * u[k, 9]
+        s[k, _TAPER0] = params[10]
+        s[k, _TAPER1] = params[11]
+        s[k, _TIP] = params[12]
+        s[k, _PRESSURE] = params[13]
+        s[k, _SHAPE] = params[14]
+        s[k, _BLOB] = params[15]
+        s[k, _WOBBLE] = params[16]
+    return s, pick
 
 
 @_jit

@@ -100,37 +100,50 @@ def sample_strokes(
         ``(count, len(STROKE_COLUMNS))`` float64 stroke table; ``tone`` and ``level`` are 0.
     """
     u = rng.random((count, 10))
-    s = np.zeros((count, len(STROKE_COLUMNS)))
     dirs = np.radians(np.asarray(directions_deg, dtype=np.float64))
+    cum = _NO_WEIGHTS
     if len(dirs) > 1 and style.cross_weight != 1.0:  # the later layers weighted against the first
         weights = np.r_[1.0, np.full(len(dirs) - 1, style.cross_weight)]
         cum = np.cumsum(weights) / weights.sum()
-        pick = np.minimum(np.searchsorted(cum, u[:, 0], side="right"), len(dirs) - 1)
-    else:
-        pick = np.minimum((u[:, 0] * len(dirs)).astype(np.int64), len(dirs) - 1)
-    s[:, _COL["cx"]] = u[:, 1]
-    s[:, _COL["cy"]] = u[:, 2]
-    s[:, _COL["angle"]] = dirs[pick] + np.radians(style.angle_jitter) * (2 * u[:, 3] - 1)
+    s, pick = kernels.candidates(u, dirs, cum, _candidate_params(style), len(STROKE_COLUMNS))
     if patches:
         for j, layout in enumerate(patches):
             mine = pick == j
             if mine.any():
                 s[mine, _COL["angle"]] += _patch_turn(layout, u[mine, 1], u[mine, 2])
-    s[:, _COL["length"]] = style.length_min + (style.length_max - style.length_min) * u[:, 4]
-    s[:, _COL["width"]] = style.width * (1 + style.width_jitter * (2 * u[:, 5] - 1))
-    s[:, _COL["darkness"]] = np.clip(style.darkness + style.darkness_jitter * (2 * u[:, 6] - 1), 0.01, 1.0)
-    s[:, _COL["bend"]] = style.curvature * (2 * u[:, 7] - 1)
-    s[:, _COL["wave_amp"]] = style.waviness * u[:, 8]
-    s[:, _COL["wave_cycles"]] = style.wave_cycles
-    s[:, _COL["wave_phase"]] = 2 * np.pi * u[:, 9]
-    s[:, _COL["taper_start"]] = style.taper_start
-    s[:, _COL["taper_end"]] = style.taper_end
-    s[:, _COL["tip"]] = style.tip
-    s[:, _COL["pressure"]] = style.pressure
-    s[:, _COL["pressure_shape"]] = style.pressure_shape
-    s[:, _COL["blob"]] = style.blob
-    s[:, _COL["width_wobble"]] = style.width_wobble
     return s
+
+
+_NO_WEIGHTS = np.zeros(0)
+
+
+@functools.lru_cache(maxsize=256)
+def _candidate_params(style: StrokeStyle) -> np.ndarray:
+    """The style's numbers as `tamkit.generate.kernels.candidates` reads them."""
+    values = np.array(
+        [
+            np.radians(style.angle_jitter),
+            style.length_min,
+            style.length_max,
+            style.width,
+            style.width_jitter,
+            style.darkness,
+            style.darkness_jitter,
+            style.curvature,
+            style.waviness,
+            style.wave_cycles,
+            style.taper_start,
+            style.taper_end,
+            style.tip,
+            style.pressure,
+            style.pressure_shape,
+            style.blob,
+            style.width_wobble,
+        ],
+        dtype=np.float64,
+    )
+    values.flags.writeable = False
+    return values
 
 
 def _offset(strokes: np.ndarray, t: np.ndarray, length_px: float | np.ndarray) -> np.ndarray:
@@ -206,11 +219,8 @@ def rasterize(stroke: np.ndarray, size: int, deposit: np.ndarray | None = None) 
     """
     paper = NO_PAPER if deposit is None else deposit
     index, factor, overlaps = kernels.rasterize(np.ascontiguousarray(stroke, dtype=np.float64), size, paper)
-    if overlaps and len(index):  # the band is larger than the image: it may cover a pixel twice
-        order = np.argsort(index, kind="stable")
-        index, factor = index[order], factor[order]
-        first = np.flatnonzero(np.r_[True, index[1:] != index[:-1]])
-        index, factor = index[first], np.multiply.reduceat(factor, first)
+    if overlaps:  # the band is larger than the image: it may cover a pixel twice
+        index, factor = kernels.merged(index, factor)
     return index, factor
 
 

@@ -196,3 +196,43 @@ def score(levels: list[Level], candidates: np.ndarray) -> np.ndarray:
         for px, cells, sums in lv.pyramid:
             acc += (_SCALE_WEIGHT / (px * px)) * sums[(yi // px) * cells + xi // px]
     return acc.sum(axis=1)
+
+
+def sample_strokes(rng, style, directions_deg, count, patches=None) -> np.ndarray:
+    """`tamkit.generate.strokes.sample_strokes` as it was in numpy (commit e8ec909), before
+    `tamkit.generate.kernels.candidates` filled its table."""
+    from tamkit.generate.strokes import _patch_turn
+    from tamkit.names import STROKE_COLUMNS
+
+    u = rng.random((count, 10))
+    s = np.zeros((count, len(STROKE_COLUMNS)))
+    dirs = np.radians(np.asarray(directions_deg, dtype=np.float64))
+    if len(dirs) > 1 and style.cross_weight != 1.0:
+        weights = np.r_[1.0, np.full(len(dirs) - 1, style.cross_weight)]
+        cum = np.cumsum(weights) / weights.sum()
+        pick = np.minimum(np.searchsorted(cum, u[:, 0], side="right"), len(dirs) - 1)
+    else:
+        pick = np.minimum((u[:, 0] * len(dirs)).astype(np.int64), len(dirs) - 1)
+    s[:, _COL["cx"]] = u[:, 1]
+    s[:, _COL["cy"]] = u[:, 2]
+    s[:, _COL["angle"]] = dirs[pick] + np.radians(style.angle_jitter) * (2 * u[:, 3] - 1)
+    if patches:
+        for j, layout in enumerate(patches):
+            mine = pick == j
+            if mine.any():
+                s[mine, _COL["angle"]] += _patch_turn(layout, u[mine, 1], u[mine, 2])
+    s[:, _COL["length"]] = style.length_min + (style.length_max - style.length_min) * u[:, 4]
+    s[:, _COL["width"]] = style.width * (1 + style.width_jitter * (2 * u[:, 5] - 1))
+    s[:, _COL["darkness"]] = np.clip(style.darkness + style.darkness_jitter * (2 * u[:, 6] - 1), 0.01, 1.0)
+    s[:, _COL["bend"]] = style.curvature * (2 * u[:, 7] - 1)
+    s[:, _COL["wave_amp"]] = style.waviness * u[:, 8]
+    s[:, _COL["wave_cycles"]] = style.wave_cycles
+    s[:, _COL["wave_phase"]] = 2 * np.pi * u[:, 9]
+    s[:, _COL["taper_start"]] = style.taper_start
+    s[:, _COL["taper_end"]] = style.taper_end
+    s[:, _COL["tip"]] = style.tip
+    s[:, _COL["pressure"]] = style.pressure
+    s[:, _COL["pressure_shape"]] = style.pressure_shape
+    s[:, _COL["blob"]] = style.blob
+    s[:, _COL["width_wobble"]] = style.width_wobble
+    return s

@@ -92,3 +92,55 @@ def test_a_band_larger_than_the_image_covers_each_pixel_once():
     want_index, want_factor = ref.rasterize(stroke[:OLD], 4)
     np.testing.assert_array_equal(index, want_index)
     np.testing.assert_array_equal(factor, want_factor)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    style=styles,
+    seed=st.integers(0, 2**32 - 1),
+    directions=st.lists(st.floats(-180, 180, allow_nan=False), min_size=1, max_size=4),
+    count=st.integers(1, 70),
+    patched=st.booleans(),
+)
+def test_candidates_are_sampled_as_numpy_sampled_them(style, seed, directions, count, patched):
+    from tamkit.generate.strokes import patch_layout
+
+    patches = [patch_layout(seed, d, style) for d in directions] if patched and style.patch_size > 0 else None
+    got_rng, want_rng = np.random.default_rng(seed), np.random.default_rng(seed)
+    got = sample_strokes(got_rng, style, directions, count, patches)
+    want = ref.sample_strokes(want_rng, style, directions, count, patches)
+    np.testing.assert_array_equal(got, want)
+    assert got_rng.random() == want_rng.random()  # the same numbers taken from the stream
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    style=styles,
+    seed=st.integers(0, 2**32 - 1),
+    size=st.sampled_from([16, 32, 64]),
+    grain=st.sampled_from([0.0, 0.7]),
+    scales=st.integers(0, 4),
+)
+def test_drawing_into_the_finer_levels_at_once_draws_as_one_level_at_a_time(style, seed, size, grain, scales):
+    # down to 2 px, where long strokes cover a pixel twice (their footprints are merged)
+    from tamkit.generate.paper import deposit_maps
+
+    sizes = [size >> j for j in range(size.bit_length() - 1)]
+    offsets = [sum(s * s for s in sizes[:j]) for j in range(len(sizes))]
+    paper = deposit_maps(size, seed, grain, 0.8, len(sizes))
+    flat = np.concatenate(paper) if paper else np.zeros(0)
+    at = np.cumsum([0] + [len(d) for d in paper], dtype=np.int64)
+    at_once = _Levels(np.ones(sum(s * s for s in sizes), dtype=np.float32), offsets, sizes, scales)
+    one_by_one = _Levels(np.ones(sum(s * s for s in sizes), dtype=np.float32), offsets, sizes, scales)
+    rng = np.random.default_rng(seed)
+    for stroke in sample_strokes(rng, style, [0.0, 30.0, 90.0], 10):
+        m = int(rng.integers(1, len(sizes)))
+        index, factor = at_once.add_finer(stroke, m, flat, at)
+        for j in reversed(range(m)):
+            want_index, want_factor = rasterize(stroke, sizes[j], paper[j] if paper else None)
+            one_by_one.add(j, want_index, want_factor)
+        np.testing.assert_array_equal(index, want_index)
+        np.testing.assert_array_equal(factor, want_factor)
+    np.testing.assert_array_equal(at_once.buffer, one_by_one.buffer)
+    np.testing.assert_array_equal(at_once.sums, one_by_one.sums)
+    np.testing.assert_array_equal(at_once.totals, one_by_one.totals)
