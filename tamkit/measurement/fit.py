@@ -830,6 +830,14 @@ class _Round:
     share: float  # one crossed sample: its tone's share of the crossing family
 
 
+def _own_best(rounds: list[_Round], best: _Round) -> list[StrokeStyle]:
+    """Per tone of a drawn set, its style from the round where its own term was least (the first
+    such round), on ``best``'s paper (one sheet under every tone)."""
+    own = [min(rounds, key=lambda done, i=i: done.terms[i]).styles[i] for i in range(len(best.styles))]
+    paper = best.styles[0]
+    return [dataclasses.replace(st, grain=paper.grain, grain_scale=paper.grain_scale) for st in own]
+
+
 def fit_samples(samples: list[Sample], rounds: int = ROUNDS, seed: int = 0) -> FitResult:
     """Estimate a style from samples (one, or a drawn set: one per tone, each its own style).
 
@@ -936,9 +944,7 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS, seed: int = 0) -> F
     if len(samples) > 1:
         # a drawn set: each tone's best round may differ from the best round of the whole set;
         # the set of each tone's own best style (on the best round's paper) is tried once more
-        own = [min(rounds_done, key=lambda done, i=i: done.terms[i]).styles[i] for i in range(len(samples))]
-        paper = best.styles[0]
-        own = [dataclasses.replace(st, grain=paper.grain, grain_scale=paper.grain_scale) for st in own]
+        own = _own_best(rounds_done, best)
         if own != best.styles:
             composed = evaluated(own, best.layer_from)
             history.append(composed.total)

@@ -317,3 +317,47 @@ def test_the_angle_spread_of_a_dense_tone_is_recovered(tone, jitter):
     # spread was matched); the calibration matches the structure tensor's spread instead
     sample = _generated(tone, style=StrokeStyle(angle_jitter=jitter))
     assert abs(fit_samples([sample]).style.angle_jitter - jitter) < 1.5
+
+
+def test_a_drawn_set_compares_its_readings_averaged_over_the_calibration_seeds():
+    from tamkit.measurement.fit import _AVERAGED, CALIBRATION_SEEDS, generated_tones
+
+    tam = build_tam(TamConfig(size=128, ladder=[85, 65], seed=3))
+    samples = [
+        Sample(f"t{k}", srgb_to_linear(t.levels[0].image / 255.0), (1.0, 1.0, 1.0), t.target_L)
+        for k, t in enumerate(tam.tones)
+    ]
+    fit = fit_samples(samples, rounds=0, seed=7)  # the first guess, generated at seeds 7, 8, 9
+    assert CALIBRATION_SEEDS == 3
+    readings = [
+        [
+            estimate(Sample("g", lum, (1.0, 1.0, 1.0), s.L), direction=e["angle"])
+            for (lum, _), s, e in zip(generated_tones(fit, 7 + k), samples, fit.estimates, strict=True)
+        ]
+        for k in range(CALIBRATION_SEEDS)
+    ]
+    for i, result in enumerate(fit.results):
+        for key, value in result.items():
+            per_seed = [r[i][key] for r in readings]
+            want = np.mean(per_seed) if key in _AVERAGED else per_seed[0]
+            assert value == pytest.approx(want, rel=1e-12, abs=1e-12), key
+    # and the seeds differ: averaging does something
+    assert any(readings[0][0][k] != readings[1][0][k] for k in _AVERAGED)
+
+
+def test_a_drawn_set_tries_each_tones_own_best_round_on_the_best_rounds_paper():
+    from tamkit.measurement.fit import _own_best, _Round
+
+    def style(k: int, grain: float) -> StrokeStyle:
+        return StrokeStyle(width=1.0 + k, grain=grain, grain_scale=1.0 + grain)
+
+    def round_(terms: list[float], k: int) -> _Round:
+        styles = [style(10 * k + i, 0.1 * k) for i in range(len(terms))]
+        return _Round(float(np.mean(terms)), terms, styles, (50.0, 30.0), [], [], [], 0.0)
+
+    rounds = [round_([5.0, 1.0, 4.0], 0), round_([1.0, 6.0, 4.0], 1), round_([3.0, 3.0, 1.0], 2)]
+    best = min(rounds, key=lambda r: r.total)  # round 2 (7/3 against 10/3 and 11/3)
+    own = _own_best(rounds, best)
+    # tone 0 from round 1, tone 1 from round 0, tone 2 from round 2; the paper is round 2's
+    assert [s.width for s in own] == [11.0, 2.0, 23.0]
+    assert {(s.grain, s.grain_scale) for s in own} == {(0.2, 1.2)}
