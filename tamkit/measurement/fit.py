@@ -360,6 +360,11 @@ def estimate(sample: Sample, direction: float | None = None) -> dict[str, float]
     their units (lengths: fractions of the sample's smaller side), plus ``families``,
     ``patch_turn`` and ``ink``. ``direction`` (degrees) fixes the main family's direction for the
     along-stroke measures (a generated tone is measured along its sample's)."""
+    return _estimate(sample, direction)[0]
+
+
+def _estimate(sample: Sample, direction: float | None = None) -> tuple[dict[str, float], np.ndarray]:
+    """`estimate`, and the structure tensor's histogram of directions it read (`_tensor_orientation`)."""
     import cv2
     from skimage.filters import threshold_otsu
     from skimage.morphology import skeletonize
@@ -438,7 +443,7 @@ def estimate(sample: Sample, direction: float | None = None) -> dict[str, float]
         "patch_turn": patch_turn if patchy else 0.0,
         "patch_size": 1.0 / k if patchy else 0.0,
         "ink": float(ink.mean()),
-    }
+    }, tensor
 
 
 def _clip(v: float, key: str) -> float:
@@ -883,13 +888,16 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS, seed: int = 0) -> F
         fit = FitResult(styles, angle, cross, layer_from, list(samples), estimates)
         seeded = [generated_tones(fit, seed + k) for k in range(CALIBRATION_SEEDS if len(samples) > 1 else 1)]
         tones = seeded[0]
-        readings = [
+        # per seed and tone: its estimates and its structure tensor's directions
+        read = [
             [
-                estimate(Sample(s.name, lum, (1.0, 1.0, 1.0), s.L), direction=e["angle"])
+                _estimate(Sample(s.name, lum, (1.0, 1.0, 1.0), s.L), direction=e["angle"])
                 for (lum, _), s, e in zip(ts, samples, estimates, strict=True)
             ]
             for ts in seeded
         ]
+        readings = [[r for r, _ in per_seed] for per_seed in read]
+        tensors = [[t for _, t in per_seed] for per_seed in read]
         # what the calibration compares is averaged over the seeds; the rest is the first seed's
         results = [
             {k: float(np.mean([r[i][k] for r in readings])) if k in _AVERAGED else v for k, v in readings[0][i].items()}
@@ -899,7 +907,7 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS, seed: int = 0) -> F
         got: list[float] = []
         if len(samples) > 1:
             got = [
-                float(np.mean([_second_share(_tensor_orientation(ts[i][0]), angle, angle + cross) for ts in seeded]))
+                float(np.mean([_second_share(hists[i], angle, angle + cross) for hists in tensors]))
                 for i in range(len(samples))
             ]
             for i in range(len(samples)):
@@ -910,7 +918,7 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS, seed: int = 0) -> F
         if crossed:
             e = estimates[0]
             turn = (e["angle"], e["angle"] + e["cross"])
-            share = float(np.mean([_second_share(_tensor_orientation(ts[0][0]), *turn) for ts in seeded]))
+            share = float(np.mean([_second_share(hists[0], *turn) for hists in tensors]))
             total += min(((share - e["second_share"]) / SHARE_TOLERANCE) ** 2, MISMATCH_CAP)
         return _Round(total, terms, list(styles), layer_from, tones, results, got, share)
 
