@@ -1,7 +1,7 @@
 """How much a fit's closeness depends on chance: the reference samples fitted at several
 calibration seeds, each judged on tones of seeds the calibration never saw.
 
-    python benchmarks/fit_seed_spread.py [--calibration 0,5,9] [--judge 20,21,22]
+    python benchmarks/fit_seed_spread.py [--calibration 0,5,9] [--judge 20-27]
 
 `fit_samples` generates its calibration rounds at a seed (``seed``; a drawn set at that seed and
 the next ones, `CALIBRATION_SEEDS` in all); the style it keeps is then judged here by the style
@@ -41,13 +41,21 @@ def ratios(paths: list[Path], calibration: int, judge: list[int]) -> list[float]
     return (sums[:, 0] / sums[:, 1]).tolist()
 
 
+def _seeds(text: str) -> list[int]:
+    """``"20-27"`` or ``"20,21,22"`` as a list of seeds."""
+    if "-" in text:
+        lo, hi = (int(v) for v in text.split("-"))
+        return list(range(lo, hi + 1))
+    return [int(v) for v in text.split(",")]
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--calibration", default="0,5,9", help="calibration seeds")
-    ap.add_argument("--judge", default="20,21,22", help="seeds of the judged tones")
+    ap.add_argument("--judge", default="20-27", help="seeds of the judged tones: a list, or a range lo-hi")
     args = ap.parse_args()
     calibration = [int(s) for s in args.calibration.split(",")]
-    judge = [int(s) for s in args.judge.split(",")]
+    judge = _seeds(args.judge)
     used = {c + k for c in calibration for k in range(CALIBRATION_SEEDS)}
     if used & set(judge):
         raise SystemExit(f"judge seeds must differ from the calibration's: {sorted(used)} (a drawn set's included)")

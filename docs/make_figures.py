@@ -266,7 +266,7 @@ def style_figures() -> None:
 #: Seeds each distance in docs/styles.md's table is averaged over (a tone's look varies by seed):
 #: none the calibration generated (0; a drawn set's 0-2), whose tones its kept round was
 #: chosen by — judged on them, a fit looked closer than on any other seed.
-TABLE_SEEDS = (20, 21, 22)
+TABLE_SEEDS = tuple(range(20, 28))
 
 
 def _set_picture(pairs: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
