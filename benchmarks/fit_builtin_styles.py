@@ -23,7 +23,7 @@ from tamkit.colour import srgb_to_linear
 from tamkit.generate.builder import build_tam
 from tamkit.generate.config import TamConfig
 from tamkit.generate.styles import STYLES
-from tamkit.measurement.fit import default_tones, fit_samples, generated_tones
+from tamkit.measurement.fit import default_tones, fit_samples, judged_tones
 from tamkit.measurement.samples import Sample
 from tamkit.measurement.style import style_distance, style_stats
 
@@ -51,7 +51,7 @@ def main() -> None:
             took = time.perf_counter() - start
             dist = {"default": [], "fitted": []}
             for seed in SEEDS:
-                ((fitted, crop),) = generated_tones(fit, seed)
+                ((fitted, crop),) = judged_tones(fit, [sample], seed)
                 ((default, _),) = default_tones([sample], seed)
                 target = style_stats(crop)
                 dist["default"].append(style_distance(target, style_stats(default)).total)

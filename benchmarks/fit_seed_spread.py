@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 from machine_info import machine
 
-from tamkit.measurement.fit import CALIBRATION_SEEDS, default_tones, fit_samples, generated_tones
+from tamkit.measurement.fit import CALIBRATION_SEEDS, default_tones, fit_samples, judged_tones
 from tamkit.measurement.samples import read_sample
 from tamkit.measurement.style import style_distance, style_stats
 
@@ -33,7 +33,7 @@ def ratios(paths: list[Path], calibration: int, judge: list[int]) -> list[float]
     fit = fit_samples(samples, seed=calibration)
     sums = np.zeros((len(samples), 2))
     for seed in judge:
-        pairs = zip(generated_tones(fit, seed), default_tones(samples, seed), strict=True)
+        pairs = zip(judged_tones(fit, samples, seed), default_tones(samples, seed), strict=True)
         for i, ((fitted, crop), (default, _)) in enumerate(pairs):
             target = style_stats(crop)
             sums[i, 0] += style_distance(target, style_stats(default)).total

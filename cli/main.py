@@ -442,6 +442,12 @@ def fit(samples: tuple[Path, ...], out: Path, force: bool, quiet: bool) -> None:
         "patch_size",
         "patch_turn",
     )
+    if rep.fit.scale > 1:
+        size = "x".join(str(v) for v in rep.fit.samples[0].luminance.shape[::-1])
+        say(
+            f"samples fitted at 1/{rep.fit.scale} size ({size} px; the statistics are at that size, "
+            "the settings' widths in the samples' own pixels)"
+        )
     for row in rep.rows:
         say(f"{row['sample']}: L* {row['L']:.1f}")
         say(f"  {'statistic':<16}{'sample':>10}{'result':>10}")

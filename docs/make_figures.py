@@ -289,7 +289,7 @@ def style_table() -> None:
     fit` estimates, from each drawn sample (fitted alone), and from each tone of the reference set
     fitted as a set; each the mean over `TABLE_SEEDS`."""
     from tamkit.colour import linear_to_code
-    from tamkit.measurement.fit import default_tones, fit_samples, generated_tones
+    from tamkit.measurement.fit import default_tones, fit_samples, judged_tones
     from tamkit.measurement.samples import read_sample
     from tamkit.measurement.style import style_distance, style_stats
 
@@ -309,7 +309,7 @@ def style_table() -> None:
         fit = fit_samples(samples)
         sums = [[{k: 0.0 for k in names}, {k: 0.0 for k in names}] for _ in samples]
         for seed in TABLE_SEEDS:
-            tones = zip(generated_tones(fit, seed), default_tones(samples, seed), strict=True)
+            tones = zip(judged_tones(fit, samples, seed), default_tones(samples, seed), strict=True)
             for i, ((fitted, crop), (default, _)) in enumerate(tones):
                 target = style_stats(crop)
                 for j, image in enumerate((default, fitted)):
@@ -320,7 +320,7 @@ def style_table() -> None:
                     pic = np.hstack([linear_to_code(crop), gap, linear_to_code(fitted)]).astype(np.uint8)
                     write_png(IMAGES / f"fit_{group[0].stem}.png", pic)
             if seed == TABLE_SEEDS[0] and len(group) > 1:  # a drawn set: its samples over the fitted set's tones
-                write_png(IMAGES / "fit_reference_set.png", _set_picture(generated_tones(fit, seed)))
+                write_png(IMAGES / "fit_reference_set.png", _set_picture(judged_tones(fit, samples, seed)))
         out = []
         for path, sample, (d, f) in zip(group, samples, sums, strict=True):
             dt, ft = float(np.mean(list(d.values()))), float(np.mean(list(f.values())))

@@ -239,7 +239,7 @@ def fit_files(paths: list[Path], out: Path, force: bool = False) -> FitReport:
     from tamkit.colour import linear_to_code
     from tamkit.io.images import encode_png
     from tamkit.io.settings_file import to_toml
-    from tamkit.measurement.fit import default_tones, fit_samples
+    from tamkit.measurement.fit import MAX_ANALYSIS, default_tones, fit_samples, judged_tones
     from tamkit.measurement.samples import read_sample
     from tamkit.measurement.style import style_distance, style_stats
 
@@ -250,8 +250,13 @@ def fit_files(paths: list[Path], out: Path, force: bool = False) -> FitReport:
     samples = [read_sample(p) for p in paths]
     fit = fit_samples(samples)
     rows, pictures = [], []
-    # the calibration's kept round: its tones, and their estimates (measured as the samples were)
-    tones = zip(samples, fit.estimates, fit.generated, fit.results, default_tones(samples), strict=True)
+    # the calibration's kept round: its tones, and their estimates (measured as the samples were);
+    # a fit made at a reduction (`fit.scale`) is shown at the samples' own size, up to
+    # `MAX_ANALYSIS` (a photograph's, at the size it was fitted at)
+    shown, generated = fit.samples, fit.generated
+    if fit.scale > 1 and min(min(s.luminance.shape) for s in samples) <= MAX_ANALYSIS:
+        shown, generated = samples, judged_tones(fit, samples)
+    tones = zip(shown, fit.estimates, generated, fit.results, default_tones(shown), strict=True)
     for sample, est, (fitted, crop), result, (default, _) in tones:
         target = style_stats(crop)
         rows.append(

@@ -44,7 +44,7 @@ from typing import Any
 
 import numpy as np
 
-from tamkit.colour import linear_to_srgb, srgb_to_linear
+from tamkit.colour import linear_to_srgb, luminance_to_lightness, srgb_to_linear
 from tamkit.errors import InputError
 from tamkit.generate.styles import StrokeStyle
 from tamkit.measurement.samples import Sample
@@ -678,6 +678,10 @@ class FitResult:
     # the kept round's tones (`generated_tones` at the calibration's seed) and their estimates, per sample
     generated: list[tuple[np.ndarray, np.ndarray]] = field(default_factory=list, repr=False, compare=False)
     results: list[dict[str, float]] = field(default_factory=list, repr=False, compare=False)
+    # the samples (and so the styles, the tones and the estimates) are reduced by this: large
+    # samples (`MAX_ANALYSIS`) and strokes too wide to read (`SATURATED`); `settings` scales the
+    # styles' pixels back to the samples' own, `judged_tones` generates at the samples' own size
+    scale: int = 1
 
     @property
     def style(self) -> StrokeStyle:
@@ -687,12 +691,18 @@ class FitResult:
     def settings(self) -> dict[str, Any]:
         """The settings file's keys: the lightest sample's style in ``[stroke]``, the schedule's
         angles and layer starts, and for several samples their tones as the ladder (a command
-        line's ``--ladder``/``--tones`` win) and each one's style as a ``[[tone_stroke]]``."""
+        line's ``--ladder``/``--tones`` win) and each one's style as a ``[[tone_stroke]]``; widths
+        in the samples' own pixels (`scale`)."""
+        return self._settings(self.scale)
+
+    def _settings(self, scale: int) -> dict[str, Any]:
         from tamkit.generate.config import PAPER_PARAMETERS, TamConfig
 
         def rounded(style: StrokeStyle) -> dict[str, Any]:
             values = style.to_dict()
             values.pop("name")
+            for key in PIXEL_KEYS:
+                values[key] = _clip(values[key] * scale, key)
             return {k: (round(v, 4) if isinstance(v, float) else v) for k, v in values.items()}
 
         values: dict[str, Any] = {
@@ -726,7 +736,7 @@ class FitResult:
         ladder (one sample: the reference ladder with its nearest tone moved to the sample's L*)."""
         from tamkit.generate.config import TamConfig
 
-        values = self.settings()
+        values = self._settings(1)  # the styles as fitted, at the reduced samples' size
         values["ladder"] = list(_test_ladder([s.L for s in self.samples])[0])
         return TamConfig.from_dict({**values, "size": _test_size(self.samples), "seed": seed})
 
@@ -774,6 +784,19 @@ def generated_tones(fit: FitResult, seed: int = 0) -> list[tuple[np.ndarray, np.
     """Per sample: the tone `FitResult.config` generates at its L* (luminance) and the sample's
     luminance cropped to the same size."""
     return _tones_of(fit.config(seed), fit.samples, fit.tones())
+
+
+def judged_tones(fit: FitResult, samples: list[Sample], seed: int = 0) -> list[tuple[np.ndarray, np.ndarray]]:
+    """What a fit is judged on: per sample (as given, before any reduction: `FitResult.scale`),
+    the tone the fitted settings (`FitResult.settings`, in the samples' own pixels) generate at
+    its L* and size, and the sample cropped to the same size. Without a reduction, the same as
+    `generated_tones`."""
+    from tamkit.generate.config import TamConfig
+
+    values = fit.settings()
+    ladder, tones = _test_ladder([s.L for s in samples])
+    values["ladder"] = list(ladder)
+    return _tones_of(TamConfig.from_dict({**values, "size": _test_size(samples), "seed": seed}), samples, tones)
 
 
 def default_tones(samples: list[Sample], seed: int = 0) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -835,6 +858,51 @@ class _Round:
     share: float  # one crossed sample: its tone's share of the crossing family
 
 
+#: A sample larger than this on its smaller side (px) is fitted at a power-of-two reduction, its
+#: widths scaled back (`FitResult.scale`): a 4000 × 3000 photo took 40 s at full size.
+MAX_ANALYSIS = 1024
+#: Strokes wider than the estimator's windows (its black-hat disc is 15 px) read too narrow, and
+#: about as narrow at half the size, where a resolved stroke's reading halves (sloppy1 and sloppy2
+#: read 0.52 and 0.50 of it at half their size; hatch5 0.73, hatch4's 14–18 px soft strokes 0.98).
+#: Where the lightest sample's width reading is `WIDE_READING` px or more and at half the size
+#: still `SATURATED` of it or more, the samples are halved, while they stay `MIN_SAMPLE_SIZE` px.
+WIDE_READING = 5.0
+SATURATED = 0.65
+#: The style's parameters in pixels, which a reduced fit scales back to the sample's pixels.
+PIXEL_KEYS = ("width", "grain_scale")
+
+
+def _reduction(samples: list[Sample]) -> int:
+    """The power of two the samples are reduced by: their smaller sides at most `MAX_ANALYSIS`,
+    then halved while the lightest one's strokes are too wide to read (`SATURATED`)."""
+    from tamkit.measurement.samples import MIN_SAMPLE_SIZE
+
+    side = min(min(s.luminance.shape) for s in samples)
+    f = 1
+    while side // f > MAX_ANALYSIS:
+        f *= 2
+    lightest = max(samples, key=lambda s: s.L)
+    try:
+        width = estimate(_reduced(lightest, f))["width"]
+        while width >= WIDE_READING and side // (2 * f) >= MIN_SAMPLE_SIZE:
+            half = estimate(_reduced(lightest, 2 * f))["width"]
+            if half < SATURATED * width:
+                break
+            f, width = 2 * f, half
+    except InputError:  # no strokes to find at that size: the size before it
+        pass
+    return f
+
+
+def _reduced(sample: Sample, f: int) -> Sample:
+    """A sample area-averaged by ``f`` on each side (its edges cropped to a multiple of ``f``)."""
+    if f == 1:
+        return sample
+    h, w = (d // f * f for d in sample.luminance.shape)
+    lum = sample.luminance[:h, :w].reshape(h // f, f, w // f, f).mean(axis=(1, 3))
+    return Sample(sample.name, lum, sample.paper_rgb, float(luminance_to_lightness(lum.mean())))
+
+
 def _own_best(rounds: list[_Round], best: _Round) -> list[StrokeStyle]:
     """Per tone of a drawn set, its style from the round where its own term was least (the first
     such round), on ``best``'s paper (one sheet under every tone)."""
@@ -845,6 +913,9 @@ def _own_best(rounds: list[_Round], best: _Round) -> list[StrokeStyle]:
 
 def fit_samples(samples: list[Sample], rounds: int = ROUNDS, seed: int = 0) -> FitResult:
     """Estimate a style from samples (one, or a drawn set: one per tone, each its own style).
+
+    Samples larger than `MAX_ANALYSIS` on their smaller side are first reduced by a power of two
+    (area averages), and the result's `FitResult.scale` says by how much.
 
     A first guess from each sample's estimates, then ``rounds`` of calibration: the fitted set is
     generated at the samples' size and L* (at ``seed``; a drawn set at `CALIBRATION_SEEDS` seeds
@@ -860,6 +931,8 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS, seed: int = 0) -> F
     """
     if not samples:
         raise InputError("fit needs at least one sample")
+    reduction = _reduction(samples)
+    samples = [_reduced(s, reduction) for s in samples]
     estimates = [estimate(s) for s in samples]
     n = _test_size(samples)
     Ls = [s.L for s in samples]
@@ -957,6 +1030,5 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS, seed: int = 0) -> F
             composed = evaluated(own, best.layer_from)
             history.append(composed.total)
             best = min(best, composed, key=lambda done: done.total)
-    return FitResult(
-        best.styles, angle, cross, best.layer_from, list(samples), estimates, history, best.tones, best.results
-    )
+    kept = (best.styles, angle, cross, best.layer_from, list(samples), estimates, history, best.tones, best.results)
+    return FitResult(*kept, scale=reduction)

@@ -62,16 +62,16 @@ def fit_of(*paths: Path):
 @pytest.mark.skipif(not SHARED.is_dir(), reason="the hand-drawn samples are in ../shared")
 @pytest.mark.parametrize("path", DRAWN, ids=lambda p: p.name)
 def test_a_fit_is_at_least_twice_as_close_to_a_drawn_sample_as_the_default(path):
-    from tamkit.measurement.fit import default_tones, generated_tones
+    from tamkit.measurement.fit import default_tones, judged_tones
     from tamkit.measurement.style import style_distance, style_stats
 
     fit = fit_of(path)
-    sample = fit.samples[0]
+    sample = read_sample(path)  # as given: a fit of wide strokes is made at half its size (hatch4)
     # as docs/styles.md judges: the mean over three seeds the calibration never generated (a
     # tone's look varies by seed; the calibration kept the round its own seed-0 tone matched best)
     fitted_d, default_d = [], []
     for seed in (20, 21, 22):
-        [(fitted, crop)], [(default, _)] = generated_tones(fit, seed), default_tones([sample], seed)
+        [(fitted, crop)], [(default, _)] = judged_tones(fit, [sample], seed), default_tones([sample], seed)
         target = style_stats(crop)
         fitted_d.append(style_distance(target, style_stats(fitted)).total)
         default_d.append(style_distance(target, style_stats(default)).total)
@@ -361,3 +361,37 @@ def test_a_drawn_set_tries_each_tones_own_best_round_on_the_best_rounds_paper():
     # tone 0 from round 1, tone 1 from round 0, tone 2 from round 2; the paper is round 2's
     assert [s.width for s in own] == [11.0, 2.0, 23.0]
     assert {(s.grain, s.grain_scale) for s in own} == {(0.2, 1.2)}
+
+
+def test_a_sample_of_strokes_too_wide_to_read_is_fitted_reduced_and_its_widths_scaled_back():
+    from tamkit.measurement.fit import _reduced
+
+    small = drawn(StrokeStyle(width=3.0, width_jitter=0.1, length_min=0.2, length_max=0.4, darkness=0.9), tone=1)
+    big = Sample("big", np.kron(small.luminance, np.ones((4, 4))), (1.0, 1.0, 1.0), small.L)  # 12 px strokes
+    assert estimate(big)["width"] < 10  # what the estimator's windows make of them at full size
+    fit = fit_samples([big])
+    assert fit.scale >= 2 and min(fit.samples[0].luminance.shape) == 1024 // fit.scale
+    width = fit.settings()["stroke"]["width"]
+    assert 12 / 1.3 < width < 12 * 1.3, width
+    assert fit.settings()["stroke"]["width"] == pytest.approx(fit.style.width * fit.scale, abs=1e-3)
+    # the reduction is an area average: the mean luminance is kept
+    assert _reduced(big, 4).luminance.mean() == pytest.approx(big.luminance.mean(), rel=1e-12)
+
+
+def test_a_sample_of_thin_strokes_is_fitted_at_its_own_size():
+    fit = fit_samples([drawn(StrokeStyle(width=2.0), tone=1)])
+    assert fit.scale == 1 and fit.settings()["stroke"]["width"] == round(fit.style.width, 4)
+
+
+def test_a_fit_at_its_samples_own_size_is_judged_on_the_tones_it_calibrated_with():
+    from tamkit.measurement.fit import generated_tones, judged_tones
+
+    tam = build_tam(TamConfig(size=128, ladder=[85, 65], seed=3))
+    samples = [
+        Sample(f"t{k}", srgb_to_linear(t.levels[0].image / 255.0), (1.0, 1.0, 1.0), t.target_L)
+        for k, t in enumerate(tam.tones)
+    ]
+    fit = fit_samples(samples, rounds=1)  # a set's rounds also move its paper's tooth size
+    assert fit.scale == 1
+    for (got, _), (want, _) in zip(judged_tones(fit, samples, 5), generated_tones(fit, 5), strict=True):
+        np.testing.assert_array_equal(got, want)
