@@ -914,8 +914,9 @@ def _own_best(rounds: list[_Round], best: _Round) -> list[StrokeStyle]:
 def fit_samples(samples: list[Sample], rounds: int = ROUNDS, seed: int = 0) -> FitResult:
     """Estimate a style from samples (one, or a drawn set: one per tone, each its own style).
 
-    Samples larger than `MAX_ANALYSIS` on their smaller side are first reduced by a power of two
-    (area averages), and the result's `FitResult.scale` says by how much.
+    Samples larger than `MAX_ANALYSIS` on their smaller side, or whose strokes are too wide for
+    the estimator to read (`SATURATED`), are first reduced by a power of two (area averages); the
+    result's `FitResult.scale` says by how much, and its settings are in the samples' own pixels.
 
     A first guess from each sample's estimates, then ``rounds`` of calibration: the fitted set is
     generated at the samples' size and L* (at ``seed``; a drawn set at `CALIBRATION_SEEDS` seeds
