@@ -1,7 +1,8 @@
 """Drawn or scanned hatching samples as tamkit measures them: luminance relative to the paper.
 
 A scan is a photograph of paper: its white is neither code 255 nor neutral (a cream sheet, a
-warm lamp). `read_sample` estimates the paper's colour from the brightest pixels of the image
+warm lamp), nor always even (`light_falloff`: a lamp to one side, a vignette, divided out first).
+`read_sample` estimates the paper's colour from the brightest pixels of the image
 (the median of those within 10 % of its 99.9th percentile of luminance),
 adapts the image's colours from that white to D65 (colour-science's von Kries transform with
 CAT02 cone responses), and gives luminance relative to the paper (paper = 1) and CIE L* relative
@@ -20,6 +21,7 @@ Examples
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -39,6 +41,17 @@ PAPER_PERCENTILE = 99.9
 PAPER_BAND = 0.9
 #: A sample whose darkest percent is within this of the paper (relative luminance) has no strokes.
 MIN_CONTRAST = 0.08
+#: A photograph's light falls off across the sheet (a lamp to one side, a lens's vignette). The
+#: paper's brightness is read at a `LIGHT_GRID`² grid of points as the brightest pixel within an
+#: eighth of the sample around each, and a smooth surface is fitted to it (a quadratic in log
+#: light, without the points more than `LIGHT_OUTLIER` below it: no paper within reach there).
+#: Where that surface varies by `UNEVEN_LIGHT` or more and paper is within reach at
+#: `PAPER_IN_REACH` of the points, the image is divided by it before its white is measured. A dense
+#: tone shows paper at too few points (0.14–0.59 in the presets' darkest tones) and is left as it is.
+LIGHT_GRID = 16
+LIGHT_OUTLIER = 0.05
+UNEVEN_LIGHT = 0.08
+PAPER_IN_REACH = 0.75
 
 
 @dataclass(frozen=True)
@@ -82,6 +95,50 @@ def _linear_rgb(image: np.ndarray) -> np.ndarray:
     return rgb
 
 
+def light_falloff(y: np.ndarray) -> np.ndarray | None:
+    """The light across a sample's paper relative to its brightest (``(H, W)``, at most 1), from
+    its luminance ``y``; None where it is even (within `UNEVEN_LIGHT`) or cannot be told from the
+    ink (paper within reach at fewer than `PAPER_IN_REACH` of the points).
+
+    Examples
+    --------
+    >>> y = np.tile(np.linspace(0.5, 1.0, 256), (256, 1))   # light falling off to the left
+    >>> y[::8] *= 0.1                                        # ruled lines
+    >>> light = light_falloff(y)
+    >>> round(float(light[0, 0]), 2), round(float(light[0, -1]), 2)  # (the brightest within reach)
+    (0.52, 1.0)
+    >>> light_falloff(np.where(np.arange(256)[:, None] % 8 == 0, 0.1, 1.0) * np.ones((1, 256))) is None
+    True
+    """
+    import cv2
+
+    h, w = y.shape
+    # read on a copy about 256 px on its smaller side (area averages): a photograph's 12 Mpx
+    # would take seconds to dilate by an eighth of its size
+    k = max(1, min(h, w) // 256)
+    small = cv2.resize(y.astype(np.float32), (w // k, h // k), interpolation=cv2.INTER_AREA) if k > 1 else y
+    sh, sw = small.shape
+    reach = max(15, min(sh, sw) // 8) | 1
+    paper = cv2.dilate(small.astype(np.float32), np.ones((reach, reach), np.uint8))
+    rows = ((np.arange(LIGHT_GRID) + 0.5) * sh / LIGHT_GRID).astype(int)
+    cols = ((np.arange(LIGHT_GRID) + 0.5) * sw / LIGHT_GRID).astype(int)
+    v = np.log(np.maximum(paper[np.ix_(rows, cols)], 1e-4)).ravel().astype(np.float64)
+    gr, gc = np.meshgrid((rows + 0.5) / sh - 0.5, (cols + 0.5) / sw - 0.5, indexing="ij")
+    r, c = gr.ravel(), gc.ravel()
+    a = np.stack([np.ones_like(c), c, r, c * c, c * r, r * r], axis=-1)
+    keep = np.ones(len(v), dtype=bool)
+    for _ in range(4):  # points well below the surface have no paper within reach: left out
+        coef = np.linalg.lstsq(a[keep], v[keep], rcond=None)[0]
+        keep = v - a @ coef > -LIGHT_OUTLIER
+    fitted = a @ coef
+    if keep.mean() < PAPER_IN_REACH or math.exp(float(fitted.max() - fitted.min())) - 1 < UNEVEN_LIGHT:
+        return None
+    r = ((np.arange(h) + 0.5) / h - 0.5)[:, None]
+    c = ((np.arange(w) + 0.5) / w - 0.5)[None, :]
+    light = np.exp(coef[0] + coef[1] * c + coef[2] * r + coef[3] * c * c + coef[4] * c * r + coef[5] * r * r)
+    return light / light.max()
+
+
 def sample_from_array(image: np.ndarray, name: str = "sample") -> Sample:
     """Normalise an 8/16-bit grey or RGB(A) image (RGB order) to its paper (see the module notes).
 
@@ -101,6 +158,9 @@ def sample_from_array(image: np.ndarray, name: str = "sample") -> Sample:
         raise InputError(f"{name}: expected an 8- or 16-bit image")
     rgb = _linear_rgb(image)
     xyz = colour.RGB_to_XYZ(rgb, colour.RGB_COLOURSPACES["sRGB"], apply_cctf_decoding=False)
+    light = light_falloff(xyz[..., 1])
+    if light is not None:  # evened out before the paper's white is measured
+        rgb, xyz = rgb / light[..., None], xyz / light[..., None]
     y = xyz[..., 1]
     bright = y >= PAPER_BAND * np.percentile(y, PAPER_PERCENTILE)
     paper_xyz = np.median(xyz[bright], axis=0)

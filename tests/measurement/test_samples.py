@@ -78,3 +78,29 @@ def test_an_unreadable_file_is_one_input_error(tmp_path):
     bad.write_bytes(b"\x89PNG\r\n\x1a\nnot really")
     with pytest.raises(InputError):
         read_sample(bad)
+
+
+def _falloff(n: int, kind: str) -> np.ndarray:
+    r, c = np.meshgrid(np.linspace(-0.5, 0.5, n), np.linspace(-0.5, 0.5, n), indexing="ij")
+    if kind == "lamp":  # brighter to the right: 55 % of the light at the left edge
+        return 0.55 + 0.45 * (c + 0.5)
+    return 1.0 - 0.9 * (r * r + c * c)  # a lens's vignette: 55 % in the corners
+
+
+@pytest.mark.parametrize("kind", ["lamp", "vignette"])
+def test_a_photo_under_uneven_light_reads_as_the_evenly_lit_drawing(kind):
+    tam = build_tam(TamConfig(size=256, ladder=[90, 70], seed=1))
+    lum = srgb_to_linear(tam.tones[1].levels[0].image / 255.0)
+    lit = sample_from_array(as_scan(lum * _falloff(256, kind), (0.92, 0.85, 0.66)), "photo")
+    even = sample_from_array(as_scan(lum, (0.92, 0.85, 0.66)), "scan")
+    assert abs(lit.L - even.L) < 1.0, (lit.L, even.L)  # uncorrected: 5.7 and 3.2 L* darker
+    assert np.abs(lit.luminance - even.luminance).mean() < 0.03
+
+
+@pytest.mark.parametrize("style", ["pencil", "charcoal", "stipple"])
+def test_evenly_lit_tones_light_or_dense_are_not_evened_out(style):
+    from tamkit.measurement.samples import light_falloff
+
+    tam = build_tam(TamConfig(size=256, style=style, seed=11))
+    for tone in tam.tones:  # the darkest show paper at too few places to tell light from ink
+        assert light_falloff(srgb_to_linear(tone.levels[0].image / 255.0)) is None
