@@ -373,8 +373,9 @@ def score(cands, t, image, levels, sums, pyramids, scale_weight):
 def candidates(u, dirs, cum, params, columns):
     """Fill a ``(count, columns)`` stroke table from ``(count, 10)`` uniform numbers ``u`` (see
     `tamkit.generate.strokes.sample_strokes`): ``dirs`` the directions (radians), ``cum`` their
-    cumulative weights (empty: all alike), ``params`` the style's numbers as `strokes._candidate_params`
-    order. Returns the table and each candidate's direction."""
+    cumulative weights (empty: all alike), ``params`` the style's numbers in the order
+    `tamkit.generate.strokes._candidate_params` gives them. Returns the table and each
+    candidate's direction."""
     count, nd = u.shape[0], dirs.shape[0]
     aj, lmin, lmax, width, wjit = params[0], params[1], params[2], params[3], params[4]
     dark, djit, curv, wavi, cycles = params[5], params[6], params[7], params[8], params[9]
