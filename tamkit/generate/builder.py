@@ -261,10 +261,14 @@ class _Builder:
         self.deposit = deposit_maps(config.size, config.seed, style.grain, style.grain_scale, len(stroked)) or [
             None
         ] * len(stroked)
-        # the same end to end, for the compiled drawing into finer levels (empty: no paper)
+        # the same end to end, for the compiled drawing into finer levels (empty: no paper); the
+        # per-level maps become views of it, so the paper is held once
         papered = [d for d in self.deposit if d is not None]
         self.deposit_flat = np.concatenate(papered) if papered else np.zeros(0)
         self.deposit_at = np.cumsum([0] + [len(d) for d in papered], dtype=np.int64)
+        if papered:
+            at = self.deposit_at
+            self.deposit = [self.deposit_flat[at[j] : at[j + 1]] for j in range(len(papered))]
         self.axis = score_axis(config)
         self.strokes: list[np.ndarray] = []
         self.tones: list[Tone] = []
