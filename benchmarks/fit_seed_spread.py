@@ -1,7 +1,7 @@
 """How much a fit's closeness depends on chance: the reference samples fitted at several
 calibration seeds, each judged on tones of seeds the calibration never saw.
 
-    python benchmarks/fit_seed_spread.py [--calibration 0,5,9] [--judge 20-27]
+    python benchmarks/fit_seed_spread.py [--calibration 0,5,9] [--judge 20-35]
 
 `fit_samples` generates its calibration rounds at a seed (``seed``; a drawn set at that seed and
 the next ones, `CALIBRATION_SEEDS` in all); the style it keeps is then judged here by the style
@@ -42,7 +42,7 @@ def ratios(paths: list[Path], calibration: int, judge: list[int]) -> list[float]
 
 
 def _seeds(text: str) -> list[int]:
-    """``"20-27"`` or ``"20,21,22"`` as a list of seeds."""
+    """``"20-35"`` or ``"20,21,22"`` as a list of seeds."""
     if "-" in text:
         lo, hi = (int(v) for v in text.split("-"))
         return list(range(lo, hi + 1))
@@ -52,7 +52,7 @@ def _seeds(text: str) -> list[int]:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--calibration", default="0,5,9", help="calibration seeds")
-    ap.add_argument("--judge", default="20-27", help="seeds of the judged tones: a list, or a range lo-hi")
+    ap.add_argument("--judge", default="20-35", help="seeds of the judged tones: a list, or a range lo-hi")
     args = ap.parse_args()
     calibration = [int(s) for s in args.calibration.split(",")]
     judge = _seeds(args.judge)

@@ -265,8 +265,22 @@ def style_figures() -> None:
 
 #: Seeds each distance in docs/styles.md's table is averaged over (a tone's look varies by seed):
 #: none the calibration generated (0; a drawn set's 0-2), whose tones its kept round was
-#: chosen by — judged on them, a fit looked closer than on any other seed.
-TABLE_SEEDS = tuple(range(20, 28))
+#: chosen by — judged on them, a fit looked closer than on any other seed. One tone's distance
+#: varies by ±0.05 from seed to seed (hatch_0: 0.19-0.41), so eight seeds left a ratio ±0.1–0.2
+#: off (seeds 20-27 put hatch_0 alone at 1.96×, 36 seeds at 1.75×): sixteen, and the interval.
+TABLE_SEEDS = tuple(range(20, 36))
+#: The ratio's interval in the table: its 5th to 95th percentile over this many resamplings of
+#: the judge seeds (with replacement; a fixed random stream, so the table is reproducible).
+INTERVAL_RESAMPLES = 2000
+
+
+def ratio_interval(default: np.ndarray, fitted: np.ndarray) -> tuple[float, float]:
+    """The 90 % bootstrap interval of mean(default) / mean(fitted) over paired per-seed distances."""
+    rng = np.random.default_rng(0)
+    pick = rng.integers(0, len(default), size=(INTERVAL_RESAMPLES, len(default)))
+    ratios = default[pick].mean(axis=1) / np.maximum(fitted[pick].mean(axis=1), 1e-9)
+    lo, hi = np.percentile(ratios, [5, 95])
+    return float(lo), float(hi)
 
 
 def _set_picture(pairs: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
@@ -300,20 +314,23 @@ def style_table() -> None:
         return
     names = ("histogram", "orientation", "width", "correlation", "spectrum")
     header = [
-        "| sample | L* | default | fitted | default / fitted | " + " | ".join(names) + " |",
-        "|---|---:|---:|---:|---:|" + "---:|" * len(names),
+        "| sample | L* | default | fitted | default / fitted | 90 % interval | " + " | ".join(names) + " |",
+        "|---|---:|---:|---:|---:|---:|" + "---:|" * len(names),
     ]
 
     def rows_for(group: list[Path]) -> list[str]:
         samples = [read_sample(p) for p in group]
         fit = fit_samples(samples)
         sums = [[{k: 0.0 for k in names}, {k: 0.0 for k in names}] for _ in samples]
-        for seed in TABLE_SEEDS:
+        totals = np.zeros((len(samples), 2, len(TABLE_SEEDS)))  # per sample, default and fitted, per seed
+        for s_at, seed in enumerate(TABLE_SEEDS):
             tones = zip(judged_tones(fit, samples, seed), default_tones(samples, seed), strict=True)
             for i, ((fitted, crop), (default, _)) in enumerate(tones):
                 target = style_stats(crop)
                 for j, image in enumerate((default, fitted)):
-                    for k, v in style_distance(target, style_stats(image)).components.items():
+                    distance = style_distance(target, style_stats(image))
+                    totals[i, j, s_at] = distance.total
+                    for k, v in distance.components.items():
                         sums[i][j][k] += v / len(TABLE_SEEDS)
                 if seed == TABLE_SEEDS[0] and len(group) == 1 and group[0].parent.name == "jot-lib-hatching":
                     gap = np.full((crop.shape[0], 8), 255, np.uint8)
@@ -322,12 +339,13 @@ def style_table() -> None:
             if seed == TABLE_SEEDS[0] and len(group) > 1:  # a drawn set: its samples over the fitted set's tones
                 write_png(IMAGES / "fit_reference_set.png", _set_picture(judged_tones(fit, samples, seed)))
         out = []
-        for path, sample, (d, f) in zip(group, samples, sums, strict=True):
+        for path, sample, (d, f), per_seed in zip(group, samples, sums, totals, strict=True):
             dt, ft = float(np.mean(list(d.values()))), float(np.mean(list(f.values())))
             parts = " | ".join(f"{d[k]:.2f} → {f[k]:.2f}" for k in names)
+            lo, hi = ratio_interval(*per_seed)
             out.append(
                 f"| {path.parent.name}/{path.name} | {sample.L:.1f} | {dt:.2f} | **{ft:.2f}** | "
-                f"{dt / max(ft, 1e-9):.2f}× | {parts} |"
+                f"{dt / max(ft, 1e-9):.2f}× | {lo:.2f}–{hi:.2f} | {parts} |"
             )
         return out
 
