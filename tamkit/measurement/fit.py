@@ -872,9 +872,10 @@ SATURATED = 0.65
 PIXEL_KEYS = ("width", "grain_scale")
 
 
-def _reduction(samples: list[Sample]) -> int:
+def _reduction(samples: list[Sample]) -> tuple[int, dict[str, float] | None]:
     """The power of two the samples are reduced by: their smaller sides at most `MAX_ANALYSIS`,
-    then halved while the lightest one's strokes are too wide to read (`SATURATED`)."""
+    then halved while the lightest one's strokes are too wide to read (`SATURATED`); and the
+    lightest sample's estimates at that size, where they were read (``None``: not read there)."""
     from tamkit.measurement.samples import MIN_SAMPLE_SIZE
 
     side = min(min(s.luminance.shape) for s in samples)
@@ -883,15 +884,15 @@ def _reduction(samples: list[Sample]) -> int:
         f *= 2
     lightest = max(samples, key=lambda s: s.L)
     try:
-        width = estimate(_reduced(lightest, f))["width"]
-        while width >= WIDE_READING and side // (2 * f) >= MIN_SAMPLE_SIZE:
-            half = estimate(_reduced(lightest, 2 * f))["width"]
-            if half < SATURATED * width:
+        read = estimate(_reduced(lightest, f))
+        while read["width"] >= WIDE_READING and side // (2 * f) >= MIN_SAMPLE_SIZE:
+            half = estimate(_reduced(lightest, 2 * f))
+            if half["width"] < SATURATED * read["width"]:
                 break
-            f, width = 2 * f, half
+            f, read = 2 * f, half
     except InputError:  # no strokes to find at that size: the size before it
-        pass
-    return f
+        return f, None
+    return f, read
 
 
 def _reduced(sample: Sample, f: int) -> Sample:
@@ -932,9 +933,13 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS, seed: int = 0) -> F
     """
     if not samples:
         raise InputError("fit needs at least one sample")
-    reduction = _reduction(samples)
+    # the lightest sample (the first of equals, as `_reduction` takes it) is read there already
+    lightest_at = max(range(len(samples)), key=lambda i: samples[i].L)
+    reduction, lightest_read = _reduction(samples)
     samples = [_reduced(s, reduction) for s in samples]
-    estimates = [estimate(s) for s in samples]
+    estimates = [
+        lightest_read if i == lightest_at and lightest_read is not None else estimate(s) for i, s in enumerate(samples)
+    ]
     n = _test_size(samples)
     Ls = [s.L for s in samples]
     lightest = estimates[int(np.argmax(Ls))]

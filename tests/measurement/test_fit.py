@@ -395,3 +395,16 @@ def test_a_fit_at_its_samples_own_size_is_judged_on_the_tones_it_calibrated_with
     assert fit.scale == 1
     for (got, _), (want, _) in zip(judged_tones(fit, samples, 5), generated_tones(fit, 5), strict=True):
         np.testing.assert_array_equal(got, want)
+
+
+def test_each_samples_estimates_are_its_own_when_the_lightest_is_not_first():
+    # the lightest sample's estimates are read once, while choosing the reduction, and reused
+    tam = build_tam(TamConfig(size=128, ladder=[88, 70, 55], seed=6))
+    samples = [
+        Sample(f"t{k}", srgb_to_linear(tam.tones[k].levels[0].image / 255.0), (1.0, 1.0, 1.0), tam.tones[k].target_L)
+        for k in (2, 0, 1)  # the lightest in the middle
+    ]
+    fit = fit_samples(samples, rounds=0)
+    assert fit.scale == 1
+    assert fit.estimates == [estimate(s) for s in samples]
+    assert fit.estimates[1] != fit.estimates[0]
