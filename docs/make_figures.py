@@ -267,7 +267,7 @@ def style_figures() -> None:
 #: none the calibration generated (0; a drawn set's 0-2), whose tones its kept round was
 #: chosen by — judged on them, a fit looked closer than on any other seed. One tone's distance
 #: varies by ±0.05 from seed to seed (hatch_0: 0.19-0.41), so eight seeds left a ratio ±0.1–0.2
-#: off (seeds 20-27 put hatch_0 alone at 1.96×, 36 seeds at 1.75×): sixteen, and the interval.
+#: off (seeds 20-27 put hatch_0 alone at 1.96×, seeds 20-55 at 1.78×): sixteen, and the interval.
 TABLE_SEEDS = tuple(range(20, 36))
 #: The ratio's interval in the table: its 5th to 95th percentile over this many resamplings of
 #: the judge seeds (with replacement; a fixed random stream, so the table is reproducible).
@@ -324,8 +324,8 @@ def style_table() -> None:
         sums = [[{k: 0.0 for k in names}, {k: 0.0 for k in names}] for _ in samples]
         totals = np.zeros((len(samples), 2, len(TABLE_SEEDS)))  # per sample, default and fitted, per seed
         for s_at, seed in enumerate(TABLE_SEEDS):
-            tones = zip(judged_tones(fit, samples, seed), default_tones(samples, seed), strict=True)
-            for i, ((fitted, crop), (default, _)) in enumerate(tones):
+            judged = judged_tones(fit, samples, seed)
+            for i, ((fitted, crop), (default, _)) in enumerate(zip(judged, default_tones(samples, seed), strict=True)):
                 target = style_stats(crop)
                 for j, image in enumerate((default, fitted)):
                     distance = style_distance(target, style_stats(image))
@@ -337,7 +337,7 @@ def style_table() -> None:
                     pic = np.hstack([linear_to_code(crop), gap, linear_to_code(fitted)]).astype(np.uint8)
                     write_png(IMAGES / f"fit_{group[0].stem}.png", pic)
             if seed == TABLE_SEEDS[0] and len(group) > 1:  # a drawn set: its samples over the fitted set's tones
-                write_png(IMAGES / "fit_reference_set.png", _set_picture(judged_tones(fit, samples, seed)))
+                write_png(IMAGES / "fit_reference_set.png", _set_picture(judged))
         out = []
         for path, sample, (d, f), per_seed in zip(group, samples, sums, totals, strict=True):
             dt, ft = float(np.mean(list(d.values()))), float(np.mean(list(f.values())))

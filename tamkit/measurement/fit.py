@@ -872,17 +872,16 @@ SATURATED = 0.65
 PIXEL_KEYS = ("width", "grain_scale")
 
 
-def _reduction(samples: list[Sample]) -> tuple[int, dict[str, float] | None]:
+def _reduction(samples: list[Sample], lightest: Sample) -> tuple[int, dict[str, float] | None]:
     """The power of two the samples are reduced by: their smaller sides at most `MAX_ANALYSIS`,
-    then halved while the lightest one's strokes are too wide to read (`SATURATED`); and the
-    lightest sample's estimates at that size, where they were read (``None``: not read there)."""
+    then halved while the ``lightest`` one's strokes are too wide to read (`SATURATED`); and its
+    estimates at that size, where they were read (``None``: not read there)."""
     from tamkit.measurement.samples import MIN_SAMPLE_SIZE
 
     side = min(min(s.luminance.shape) for s in samples)
     f = 1
     while side // f > MAX_ANALYSIS:
         f *= 2
-    lightest = max(samples, key=lambda s: s.L)
     try:
         read = estimate(_reduced(lightest, f))
         while read["width"] >= WIDE_READING and side // (2 * f) >= MIN_SAMPLE_SIZE:
@@ -933,9 +932,9 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS, seed: int = 0) -> F
     """
     if not samples:
         raise InputError("fit needs at least one sample")
-    # the lightest sample (the first of equals, as `_reduction` takes it) is read there already
+    # the lightest sample is read while choosing the reduction: its estimates are kept
     lightest_at = max(range(len(samples)), key=lambda i: samples[i].L)
-    reduction, lightest_read = _reduction(samples)
+    reduction, lightest_read = _reduction(samples, samples[lightest_at])
     samples = [_reduced(s, reduction) for s in samples]
     estimates = [
         lightest_read if i == lightest_at and lightest_read is not None else estimate(s) for i, s in enumerate(samples)
