@@ -66,6 +66,10 @@ SEPARATE_INK = 0.45
 LONG_PIECES = 0.5
 #: Read only from a sample whose strokes are apart (`SEPARATE_INK`).
 SHAPE_KEYS = ("curvature", "waviness")
+#: Where the strokes that stand alone (no crossing, no touching) hold this share of the ink, the
+#: width and the lengths are fitted by theirs (`_lone`): 0.8–0.95 of a light tone's ink, 0.2–0.4
+#: of a tone whose strokes touch.
+LONE_SHARE = 0.5
 #: What is read at whole strokes' ends; the tapers and pressure only on strokes this wide (px),
 #: which the distance transform resolves (a 2 px stroke's skeleton is 1 px from its edge all along).
 END_KEYS = ("taper_start", "taper_end", "pressure", "pressure_shape")
@@ -197,6 +201,50 @@ def _second_share(hist: np.ndarray, main: float, second: float) -> float:
     a = float(hist[np.abs(_circ_diff(centres, main)) <= 15].sum())
     b = float(hist[np.abs(_circ_diff(centres, second)) <= 15].sum())
     return b / max(a + b, 1e-9)
+
+
+def _lone(ink: np.ndarray, skeleton: np.ndarray, direction: float) -> dict[str, float]:
+    """The strokes that stand alone: the ink's connected pieces whose skeleton has no junction
+    (OpenCV) — their share of the ink, their width (area over skeleton pixels) and the lengths
+    along ``direction`` of those that run within 45° of it (40th and 90th percentiles weighted by
+    length, px, as `_runs`).
+
+    A piece whose skeleton branches is strokes that touch or cross. A lone piece's width is exact
+    for a stroke of any width, where the distance transform at the skeleton reads 2.0 for every
+    stroke 2 to 3 px wide; its length is the stroke's, where the runs along the rows end each time
+    a thin stroke tilted by a degree or two steps to the next row (about every 90 px)."""
+    import cv2
+
+    sk = skeleton.astype(np.uint8)
+    neighbours = cv2.filter2D(sk, -1, np.ones((3, 3), np.float32), borderType=cv2.BORDER_CONSTANT) - sk
+    count, pieces = cv2.connectedComponents(ink.astype(np.uint8), connectivity=8)
+    branched = np.zeros(count, dtype=bool)
+    branched[np.unique(pieces[skeleton & (neighbours > 2)])] = True
+    branched[0] = True  # the paper
+    lone = ~branched[pieces]
+    area, length = int((ink & lone).sum()), int((skeleton & lone).sum())
+    out = {"width": area / length if length else 0.0, "share": area / max(int(ink.sum()), 1)}
+    ys, xs = np.nonzero(lone)
+    lab = pieces[ys, xs]
+    c, s = math.cos(math.radians(direction)), math.sin(math.radians(direction))
+
+    def extent(v: np.ndarray) -> np.ndarray:  # per piece, its extent along v (px)
+        top, low = np.full(count, -np.inf), np.full(count, np.inf)
+        np.maximum.at(top, lab, v)
+        np.minimum.at(low, lab, v)
+        return top - low + 1.0
+
+    along, across = extent(xs * c + ys * s), extent(ys * c - xs * s)
+    kept = np.isfinite(along) & (along > across) & (along >= 3)  # a crossing stroke reads its width
+    order = np.sort(along[kept])
+    if len(order) == 0:
+        return {**out, "length_q40": 0.0, "length_q90": 0.0}
+    cum = np.cumsum(order) / order.sum()
+    return {
+        **out,
+        "length_q40": float(order[np.searchsorted(cum, 0.4)]),
+        "length_q90": float(order[min(np.searchsorted(cum, 0.9), len(order) - 1)]),
+    }
 
 
 def _runs(ink: np.ndarray, direction: float) -> dict[str, float]:
@@ -420,6 +468,7 @@ def _estimate(sample: Sample, direction: float | None = None) -> tuple[dict[str,
     core = 1.0 - lum[skel] if skel.any() else np.array([0.8])
     main = fams[0] if direction is None else direction
     runs = _runs(ink, main)
+    lone = _lone(ink, skel, main)
     pieces = _pieces(skel, lum, dt, main, 0.5 * (runs["length_q40"] + runs["length_q90"]))
     return {
         "families": len(fams),
@@ -431,6 +480,10 @@ def _estimate(sample: Sample, direction: float | None = None) -> tuple[dict[str,
         "length_min": runs["length_q40"] / n,
         "length_max": runs["length_q90"] / n,
         "width": width,
+        "lone_width": lone["width"],
+        "lone_share": lone["share"],
+        "lone_length_min": lone["length_q40"] / n,
+        "lone_length_max": lone["length_q90"] / n,
         "width_jitter": float(np.subtract(*np.percentile(w, [75, 25]))) / max(2 * width, 1e-6),
         "darkness": float(np.percentile(core, 75)),
         "darkness_jitter": float(np.subtract(*np.percentile(core, [75, 25]))) / 2,
@@ -495,7 +548,7 @@ ROUNDS = 4
 DAMPING = 0.7
 #: A drawn set's rounds are generated and estimated at this many seeds, what the calibration
 #: compares averaged over them: one seed's noise decided which round of the six tones was kept
-#: (one sample: a single seed; two were no closer, at twice the time: docs/styles.md).
+#: (one sample: a single seed; three were no closer, at three times the time: docs/styles.md).
 CALIBRATION_SEEDS = 3
 _AVERAGED = frozenset(CALIBRATION) | {"core_spread", "angle_spread"}
 
@@ -529,6 +582,15 @@ def _readable(key: str, sample: dict[str, float]) -> bool:
     return True
 
 
+def _reading(key: str, sample: dict[str, float]) -> str:
+    """The estimate a parameter is fitted by: for the width and the lengths, those of the strokes
+    that stand alone (``lone_width`` …) where they hold `LONE_SHARE` of the sample's ink; else
+    ``key``'s own."""
+    if key in ("width", "length_min", "length_max") and sample["lone_share"] >= LONE_SHARE:
+        return "lone_" + key
+    return key
+
+
 def _angle_reading(sample: dict[str, float]) -> tuple[str, float, float]:
     """What the angle spread is calibrated by: the reading's key, its slope and its tolerance —
     the structure tensor's spread (``angle_spread``) where strokes merge, else the segments'
@@ -555,7 +617,8 @@ def mismatch(sample: dict[str, float], result: dict[str, float]) -> float:
             reading, _, tol = _angle_reading(sample)
             d = result[reading] - sample[reading]
         elif CALIBRATION[key][0] == "ratio":
-            d = math.log(max(result[key], 1e-6) / max(sample[key], 1e-6))
+            reading = _reading(key, sample)
+            d = math.log(max(result[reading], 1e-6) / max(sample[reading], 1e-6))
         elif CALIBRATION[key][0] == "code":
             d = _ink_code(result[key]) - _ink_code(sample[key])
         elif CALIBRATION[key][0] == "spread":
@@ -568,9 +631,9 @@ def mismatch(sample: dict[str, float], result: dict[str, float]) -> float:
 
 def first_guess(e: dict[str, float], n: int, L: float) -> StrokeStyle:
     """A style straight from one sample's estimates (lengths as fractions of the texture ``n``)."""
-    width = _clip(e["width"], "width")
-    lmax = _clip(max(e["length_max"], 2.0 * width / n), "length_max")
-    lmin = _clip(min(e["length_min"], lmax), "length_min")
+    width = _clip(e[_reading("width", e)], "width")
+    lmax = _clip(max(e[_reading("length_max", e)], 2.0 * width / n), "length_max")
+    lmin = _clip(min(e[_reading("length_min", e)], lmax), "length_min")
     patchy = e["patch_size"] > 0
     return _batched(
         StrokeStyle(
@@ -619,7 +682,8 @@ def corrected(style: StrokeStyle, sample: dict[str, float], result: dict[str, fl
             reading, slope, _ = _angle_reading(sample)
             v += min(max(DAMPING * slope * (sample[reading] - result[reading]), -limit), limit)
         elif how == "ratio":
-            r = (max(sample[key], 1e-6) / max(result[key], 1e-6)) ** (slope * DAMPING)
+            reading = _reading(key, sample)
+            r = (max(sample[reading], 1e-6) / max(result[reading], 1e-6)) ** (slope * DAMPING)
             v *= min(max(r, 1.0 / limit), limit)
         elif how == "spread":  # the ink's spread in code values, through the codes' slope at its darkness
             slope_codes = max(abs(_ink_code(style.darkness - 0.005) - _ink_code(style.darkness + 0.005)) / 0.01, 1.0)

@@ -38,6 +38,26 @@ def test_the_estimate_recovers_a_known_style():
     assert e["patch_size"] == 0.0
 
 
+@pytest.mark.parametrize("width", [2.0, 2.4])
+def test_thin_strokes_that_stand_apart_are_fitted_their_own_width(width):
+    # the distance transform at the skeleton reads 2.0 for every stroke 2 to 3 px wide: a light
+    # tone of 2.4 px strokes was fitted 2.0 px; the strokes that stand alone are read by area
+    sample = drawn(StrokeStyle(width=width, width_jitter=0.1, darkness=0.9), tone=0)
+    e = estimate(sample)
+    assert e["lone_share"] > 0.8
+    assert abs(fit_samples([sample]).style.width - width) < 0.15
+
+
+@pytest.mark.parametrize("lengths", [(0.2, 0.4), (0.4, 0.8)])
+def test_thin_tilted_strokes_that_stand_apart_are_fitted_their_own_length(lengths):
+    # along the family's rows a 2 px stroke tilted by ±2° ends every 60 px or so, where it steps
+    # to the next row: 0.4–0.8 strokes read 0.21–0.44 that way and were fitted about 0.3–0.6
+    lo, hi = lengths
+    sample = drawn(StrokeStyle(width=2.0, length_min=lo, length_max=hi, angle_jitter=2.0, darkness=0.9), tone=0)
+    style = fit_samples([sample]).style
+    assert abs(style.length_min / lo - 1) < 0.15 and abs(style.length_max / hi - 1) < 0.15, style
+
+
 @pytest.mark.skipif(not SHARED.is_dir(), reason="the hand-drawn samples are in ../shared")
 def test_patches_are_found_where_the_strokes_are_drawn_in_patches():
     # jot-lib's sloppy swatches are drawn in patches, its hatch swatches and tamkit's ink are not
