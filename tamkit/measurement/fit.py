@@ -222,8 +222,19 @@ def _lone(ink: np.ndarray, skeleton: np.ndarray, direction: float) -> dict[str, 
     branched[np.unique(pieces[skeleton & (neighbours > 2)])] = True
     branched[0] = True  # the paper
     lone = ~branched[pieces]
-    area, length = int((ink & lone).sum()), int((skeleton & lone).sum())
-    out = {"width": area / length if length else 0.0, "share": area / max(int(ink.sum()), 1)}
+    # the skeleton's length: half of each pixel's links to its neighbours, diagonal ones √2 long
+    # (a skeleton pixel of a stroke at 45° stands for √2 of its length)
+    sk_f = skeleton.astype(np.float32)
+    ortho = cv2.filter2D(
+        sk_f, -1, np.array([[0, 1, 0], [1, 0, 1], [0, 1, 0]], np.float32), borderType=cv2.BORDER_CONSTANT
+    )
+    diag = cv2.filter2D(
+        sk_f, -1, np.array([[1, 0, 1], [0, 0, 0], [1, 0, 1]], np.float32), borderType=cv2.BORDER_CONSTANT
+    )
+    links = 0.5 * (ortho + math.sqrt(2.0) * diag)
+    area = int((ink & lone).sum())
+    length = float(links[skeleton & lone].sum()) + 0.5 * float(((neighbours == 1) & skeleton & lone).sum())
+    out = {"width": area / length if length > 0 else 0.0, "share": area / max(int(ink.sum()), 1)}
     ys, xs = np.nonzero(lone)
     lab = pieces[ys, xs]
     c, s = math.cos(math.radians(direction)), math.sin(math.radians(direction))

@@ -48,6 +48,14 @@ def test_thin_strokes_that_stand_apart_are_fitted_their_own_width(width):
     assert abs(fit_samples([sample]).style.width - width) < 0.15
 
 
+@pytest.mark.parametrize("angle", [0.0, 35.0])
+def test_the_width_of_strokes_that_stand_apart_reads_the_same_at_any_angle(angle):
+    # the skeleton's length counts a diagonal link √2: a 2.4 px stroke at 35° read 2.8 px by the
+    # ink's area over its skeleton's pixel count
+    e = estimate(drawn(StrokeStyle(width=2.4, width_jitter=0.1, darkness=0.9), angle=angle, tone=0))
+    assert abs(e["lone_width"] - 2.4) < 0.15
+
+
 @pytest.mark.parametrize("lengths", [(0.2, 0.4), (0.4, 0.8)])
 def test_thin_tilted_strokes_that_stand_apart_are_fitted_their_own_length(lengths):
     # along the family's rows a 2 px stroke tilted by ±2° ends every 60 px or so, where it steps
