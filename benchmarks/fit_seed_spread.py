@@ -3,8 +3,8 @@ calibration seeds, each judged on tones of seeds the calibration never saw.
 
     python benchmarks/fit_seed_spread.py [--calibration 0,5,9] [--judge 20-35]
 
-`fit_samples` generates its calibration rounds at a seed (``seed``; a drawn set at that seed and
-the next ones, `CALIBRATION_SEEDS` in all); the style it keeps is then judged here by the style
+`fit_samples` generates its calibration rounds at a seed (``seed``) and the next ones,
+`CALIBRATION_SEEDS` in all; the style it keeps is then judged here by the style
 distance (`tamkit.measurement.style`) of the default style's and the fitted style's tones at the
 ``--judge`` seeds, disjoint from the calibration's. Each jot-lib swatch and each tone of the
 reference set is fitted alone, and the reference set as a set. Prints, per sample, the ratio

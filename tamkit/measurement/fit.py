@@ -70,6 +70,9 @@ SHAPE_KEYS = ("curvature", "waviness")
 #: width and the lengths are fitted by theirs (`_lone`): 0.8–0.95 of a light tone's ink, 0.2–0.4
 #: of a tone whose strokes touch.
 LONE_SHARE = 0.5
+#: ... counting the pieces whose skeleton is at least this many times as long as they are wide
+#: (length² ≥ this × area): dots and dashes are not strokes to read a width or a length from.
+LONE_ELONGATION = 4.0
 #: What is read at whole strokes' ends; the tapers and pressure only on strokes this wide (px),
 #: which the distance transform resolves (a 2 px stroke's skeleton is 1 px from its edge all along).
 END_KEYS = ("taper_start", "taper_end", "pressure", "pressure_shape")
@@ -205,9 +208,10 @@ def _second_share(hist: np.ndarray, main: float, second: float) -> float:
 
 def _lone(ink: np.ndarray, skeleton: np.ndarray, direction: float) -> dict[str, float]:
     """The strokes that stand alone: the ink's connected pieces whose skeleton has no junction
-    (OpenCV) — their share of the ink, their width (area over skeleton pixels) and the lengths
-    along ``direction`` of those that run within 45° of it (40th and 90th percentiles weighted by
-    length, px, as `_runs`).
+    (OpenCV) and is `LONE_ELONGATION` times as long as the piece is wide (a dot or a dash is not
+    a stroke to read) — their share of the ink, their width (area over skeleton length) and the
+    lengths along ``direction`` of those that run within 45° of it (40th and 90th percentiles
+    weighted by length, px, as `_runs`).
 
     A piece whose skeleton branches is strokes that touch or cross. A lone piece's width is exact
     for a stroke of any width, where the distance transform at the skeleton reads 2.0 for every
@@ -218,23 +222,25 @@ def _lone(ink: np.ndarray, skeleton: np.ndarray, direction: float) -> dict[str, 
     sk = skeleton.astype(np.uint8)
     neighbours = cv2.filter2D(sk, -1, np.ones((3, 3), np.float32), borderType=cv2.BORDER_CONSTANT) - sk
     count, pieces = cv2.connectedComponents(ink.astype(np.uint8), connectivity=8)
-    branched = np.zeros(count, dtype=bool)
-    branched[np.unique(pieces[skeleton & (neighbours > 2)])] = True
-    branched[0] = True  # the paper
-    lone = ~branched[pieces]
-    # the skeleton's length: half of each pixel's links to its neighbours, diagonal ones √2 long
-    # (a skeleton pixel of a stroke at 45° stands for √2 of its length)
+    # per piece: its area and its skeleton's length — half of each skeleton pixel's links to its
+    # neighbours, diagonal ones √2 long (a skeleton pixel of a stroke at 45° stands for √2 of
+    # its length), and half a pixel at each end
     sk_f = skeleton.astype(np.float32)
-    ortho = cv2.filter2D(
-        sk_f, -1, np.array([[0, 1, 0], [1, 0, 1], [0, 1, 0]], np.float32), borderType=cv2.BORDER_CONSTANT
-    )
-    diag = cv2.filter2D(
-        sk_f, -1, np.array([[1, 0, 1], [0, 0, 0], [1, 0, 1]], np.float32), borderType=cv2.BORDER_CONSTANT
-    )
-    links = 0.5 * (ortho + math.sqrt(2.0) * diag)
-    area = int((ink & lone).sum())
-    length = float(links[skeleton & lone].sum()) + 0.5 * float(((neighbours == 1) & skeleton & lone).sum())
-    out = {"width": area / length if length > 0 else 0.0, "share": area / max(int(ink.sum()), 1)}
+    cross_links = np.array([[0, 1, 0], [1, 0, 1], [0, 1, 0]], np.float32)
+    diagonal_links = np.array([[1, 0, 1], [0, 0, 0], [1, 0, 1]], np.float32)
+    ortho = cv2.filter2D(sk_f, -1, cross_links, borderType=cv2.BORDER_CONSTANT)
+    diag = cv2.filter2D(sk_f, -1, diagonal_links, borderType=cv2.BORDER_CONSTANT)
+    links = 0.5 * (ortho + math.sqrt(2.0) * diag) + 0.5 * (neighbours == 1)
+    area = np.bincount(pieces[ink], minlength=count).astype(np.float64)
+    length = np.bincount(pieces[skeleton], weights=links[skeleton], minlength=count)
+    stroke = length * length >= LONE_ELONGATION * area
+    stroke[np.unique(pieces[skeleton & (neighbours > 2)])] = False
+    stroke[0] = False  # the paper
+    out = {
+        "width": float(area[stroke].sum() / length[stroke].sum()) if stroke.any() else 0.0,
+        "share": float(area[stroke].sum() / max(area[1:].sum(), 1.0)),
+    }
+    lone = stroke[pieces]
     ys, xs = np.nonzero(lone)
     lab = pieces[ys, xs]
     c, s = math.cos(math.radians(direction)), math.sin(math.radians(direction))
@@ -557,9 +563,11 @@ SHARE_TOLERANCE = 0.05
 #: taken (the estimates of a generated tone are noisy: a full step overshoots).
 ROUNDS = 4
 DAMPING = 0.7
-#: A drawn set's rounds are generated and estimated at this many seeds, what the calibration
-#: compares averaged over them: one seed's noise decided which round of the six tones was kept
-#: (one sample: a single seed; three were no closer, at three times the time: docs/styles.md).
+#: Each round is generated and estimated at this many seeds, what the calibration compares
+#: averaged over them: one seed's noise decided which round was kept (a drawn set's six tones;
+#: one sample's, once its width and lengths were read from the strokes that stand alone: over
+#: calibration seeds 0, 5 and 9 the least ratio was 1.87× with one seed, 1.74× with two, 1.99×
+#: with three; docs/styles.md).
 CALIBRATION_SEEDS = 3
 _AVERAGED = frozenset(CALIBRATION) | {"core_spread", "angle_spread"}
 
@@ -994,9 +1002,9 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS, seed: int = 0) -> F
     result's `FitResult.scale` says by how much, and its settings are in the samples' own pixels.
 
     A first guess from each sample's estimates, then ``rounds`` of calibration: the fitted set is
-    generated at the samples' size and L* (at ``seed``; a drawn set at `CALIBRATION_SEEDS` seeds
-    from it), each tone is estimated as its sample was (along the sample's main family; the
-    seeds' estimates averaged), and each style is corrected by what its estimates missed by
+    generated at the samples' size and L* (at `CALIBRATION_SEEDS` seeds from ``seed``), each tone
+    is estimated as its sample was (along the sample's main family; the seeds' estimates
+    averaged), and each style is corrected by what its estimates missed by
     (`corrected`); the round whose tones match best (`mismatch`) is kept. A drawn set also tries
     each tone's own best round's style together (the tones are nested, so they are generated and
     scored together once more), and keeps that if it matches better. One sample with two
@@ -1039,7 +1047,7 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS, seed: int = 0) -> F
     def evaluated(styles: list[StrokeStyle], layer_from: tuple[float, ...]) -> _Round:
         """Generate the fitted set, estimate each tone as its sample was, and score the match."""
         fit = FitResult(styles, angle, cross, layer_from, list(samples), estimates)
-        seeded = [generated_tones(fit, seed + k) for k in range(CALIBRATION_SEEDS if len(samples) > 1 else 1)]
+        seeded = [generated_tones(fit, seed + k) for k in range(CALIBRATION_SEEDS)]
         tones = seeded[0]
         # per seed and tone: its estimates and its structure tensor's directions
         read = [

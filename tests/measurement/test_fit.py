@@ -48,6 +48,16 @@ def test_thin_strokes_that_stand_apart_are_fitted_their_own_width(width):
     assert abs(fit_samples([sample]).style.width - width) < 0.15
 
 
+def test_dots_are_not_read_as_strokes_that_stand_alone():
+    # a dot's skeleton is a pixel or two: its area over that read 14 px for dots 5 px across
+    from tamkit.measurement.fit import LONE_SHARE
+
+    sample = drawn(STYLES["stipple"], tone=0)
+    e = estimate(sample)
+    assert e["lone_share"] < LONE_SHARE
+    assert fit_samples([sample]).style.width < 4.0
+
+
 @pytest.mark.parametrize("angle", [0.0, 35.0])
 def test_the_width_of_strokes_that_stand_apart_reads_the_same_at_any_angle(angle):
     # the skeleton's length counts a diagonal link √2: a 2.4 px stroke at 35° read 2.8 px by the
@@ -111,10 +121,15 @@ def test_a_fit_is_at_least_twice_as_close_to_a_drawn_sample_as_the_default(path)
 def test_a_fitted_style_holds_tone_nesting_and_evenness(paths, on_tone_and_nested):
     # what the generator's accuracy report holds for every preset holds for each fitted style: on
     # the default ladder (the file's own for a set), tone within 0.5 L* at every level, pixelwise
-    # nesting, placement more even than the same strokes at random
+    # nesting, placement more even than the same strokes at random — at the samples' own size,
+    # in whose pixels the widths are: hatch4's 20 px strokes the whole width long put a handful
+    # of strokes in each tone of a 128² tile, whose evenness against random is chance (0.80–1.28
+    # over two seeds for one such style)
     from tamkit.measurement.report import measure
 
-    values = {**fit_of(*paths).settings(), "size": 128, "seed": 3}
+    fit = fit_of(*paths)
+    size = min(min(s.luminance.shape) for s in fit.samples) * fit.scale
+    values = {**fit.settings(), "size": size, "seed": 3}
     cfg = TamConfig.from_dict(values)
     tam = build_tam(cfg)
     on_tone_and_nested(tam, cfg.ladder)
