@@ -563,12 +563,26 @@ SHARE_TOLERANCE = 0.05
 #: taken (the estimates of a generated tone are noisy: a full step overshoots).
 ROUNDS = 4
 DAMPING = 0.7
-#: Each round is generated and estimated at this many seeds, what the calibration compares
+#: Each round is generated and estimated at up to this many seeds, what the calibration compares
 #: averaged over them: one seed's noise decided which round was kept (a drawn set's six tones;
-#: one sample's, once its width and lengths were read from the strokes that stand alone: over
-#: calibration seeds 0, 5 and 9 the least ratio was 1.87× with one seed, 1.74× with two, 1.99×
-#: with three; docs/styles.md).
+#: one 256² sample's, once its width and lengths were read from the strokes that stand alone:
+#: over calibration seeds 0, 5 and 9 the least ratio was 1.87× with one seed, 1.74× with two,
+#: 1.99× with three; docs/styles.md) — as many as read `CALIBRATION_PIXELS` of generated tone:
+#: a larger tone holds more strokes and is as steady at one seed (three seeds at 512² took a
+#: sketchy swatch's fit to 18 s).
 CALIBRATION_SEEDS = 3
+CALIBRATION_PIXELS = 3 * 256 * 256
+
+
+def calibration_seeds(size: int) -> int:
+    """How many seeds each calibration round generates its tones at, for tones of ``size``² px.
+
+    >>> calibration_seeds(256), calibration_seeds(512), calibration_seeds(128)
+    (3, 1, 3)
+    """
+    return max(1, min(CALIBRATION_SEEDS, round(CALIBRATION_PIXELS / (size * size))))
+
+
 _AVERAGED = frozenset(CALIBRATION) | {"core_spread", "angle_spread"}
 
 
@@ -1002,7 +1016,7 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS, seed: int = 0) -> F
     result's `FitResult.scale` says by how much, and its settings are in the samples' own pixels.
 
     A first guess from each sample's estimates, then ``rounds`` of calibration: the fitted set is
-    generated at the samples' size and L* (at `CALIBRATION_SEEDS` seeds from ``seed``), each tone
+    generated at the samples' size and L* (at `calibration_seeds` seeds from ``seed``), each tone
     is estimated as its sample was (along the sample's main family; the seeds' estimates
     averaged), and each style is corrected by what its estimates missed by
     (`corrected`); the round whose tones match best (`mismatch`) is kept. A drawn set also tries
@@ -1047,7 +1061,7 @@ def fit_samples(samples: list[Sample], rounds: int = ROUNDS, seed: int = 0) -> F
     def evaluated(styles: list[StrokeStyle], layer_from: tuple[float, ...]) -> _Round:
         """Generate the fitted set, estimate each tone as its sample was, and score the match."""
         fit = FitResult(styles, angle, cross, layer_from, list(samples), estimates)
-        seeded = [generated_tones(fit, seed + k) for k in range(CALIBRATION_SEEDS)]
+        seeded = [generated_tones(fit, seed + k) for k in range(calibration_seeds(n))]
         tones = seeded[0]
         # per seed and tone: its estimates and its structure tensor's directions
         read = [
