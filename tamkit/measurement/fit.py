@@ -568,8 +568,8 @@ DAMPING = 0.7
 #: one 256² sample's, once its width and lengths were read from the strokes that stand alone:
 #: over calibration seeds 0, 5 and 9 the least ratio was 1.87× with one seed, 1.74× with two,
 #: 1.99× with three; docs/styles.md) — as many as read `CALIBRATION_PIXELS` of generated tone:
-#: a larger tone holds more strokes and is as steady at one seed (three seeds at 512² took a
-#: sketchy swatch's fit to 18 s).
+#: one seed of a 512² tone reads as many strokes as three of a 256² one (and three seeds at 512²
+#: took a sketchy swatch's fit to 18 s).
 CALIBRATION_SEEDS = 3
 CALIBRATION_PIXELS = 3 * 256 * 256
 
