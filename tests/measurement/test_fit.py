@@ -60,7 +60,7 @@ def test_dots_are_not_read_as_strokes_that_stand_alone():
 
 @pytest.mark.parametrize("angle", [0.0, 35.0])
 def test_the_width_of_strokes_that_stand_apart_reads_the_same_at_any_angle(angle):
-    # the skeleton's length counts a diagonal link √2: a 2.4 px stroke at 35° read 2.8 px by the
+    # the skeleton's length counts a diagonal link √2: 2.4 px strokes at 35° read 2.96 px by the
     # ink's area over its skeleton's pixel count
     e = estimate(drawn(StrokeStyle(width=2.4, width_jitter=0.1, darkness=0.9), angle=angle, tone=0))
     assert abs(e["lone_width"] - 2.4) < 0.15
