@@ -49,7 +49,8 @@ def test_thin_strokes_that_stand_apart_are_fitted_their_own_width(width):
 
 
 def test_dots_are_not_read_as_strokes_that_stand_alone():
-    # a dot's skeleton is a pixel or two: its area over that read 14 px for dots 5 px across
+    # a dot's skeleton is a pixel or two, and its area over that is no width (dots 5 px across
+    # read 14 px); the stipple preset's lightest tone had 0.84 of its ink read as lone strokes
     from tamkit.measurement.fit import LONE_SHARE
 
     sample = drawn(STYLES["stipple"], tone=0)
