@@ -206,7 +206,16 @@ def _second_share(hist: np.ndarray, main: float, second: float) -> float:
     return b / max(a + b, 1e-9)
 
 
-def _lone(ink: np.ndarray, skeleton: np.ndarray, direction: float) -> dict[str, float]:
+def _skeleton_neighbours(skeleton: np.ndarray) -> np.ndarray:
+    """Each skeleton pixel's count of skeleton neighbours (8-connected; OpenCV): 1 at an end,
+    2 along a simple piece, more at a junction."""
+    import cv2
+
+    sk = skeleton.astype(np.uint8)
+    return cv2.filter2D(sk, -1, np.ones((3, 3), np.float32), borderType=cv2.BORDER_CONSTANT) - sk
+
+
+def _lone(ink: np.ndarray, skeleton: np.ndarray, neighbours: np.ndarray, direction: float) -> dict[str, float]:
     """The strokes that stand alone: the ink's connected pieces whose skeleton has no junction
     (OpenCV) and is `LONE_ELONGATION` times as long as the piece is wide (a dot or a dash is not
     a stroke to read) — their share of the ink, their width (area over skeleton length) and the
@@ -219,8 +228,6 @@ def _lone(ink: np.ndarray, skeleton: np.ndarray, direction: float) -> dict[str, 
     a thin stroke tilted by a degree or two steps to the next row (about every 90 px)."""
     import cv2
 
-    sk = skeleton.astype(np.uint8)
-    neighbours = cv2.filter2D(sk, -1, np.ones((3, 3), np.float32), borderType=cv2.BORDER_CONSTANT) - sk
     count, pieces = cv2.connectedComponents(ink.astype(np.uint8), connectivity=8)
     # per piece: its area and its skeleton's length — half of each skeleton pixel's links to its
     # neighbours, diagonal ones √2 long (a skeleton pixel of a stroke at 45° stands for √2 of
@@ -289,7 +296,9 @@ def _runs(ink: np.ndarray, direction: float) -> dict[str, float]:
     }
 
 
-def _pieces(skeleton: np.ndarray, lum: np.ndarray, dt: np.ndarray, direction: float, stroke_px: float) -> dict:
+def _pieces(
+    skeleton: np.ndarray, neighbours: np.ndarray, lum: np.ndarray, dt: np.ndarray, direction: float, stroke_px: float
+) -> dict:
     """What the skeleton's simple pieces show (junctions removed, OpenCV's connected components):
     each piece of 16 px or more in its own frame (principal axis, pointing along ``direction``).
 
@@ -305,9 +314,7 @@ def _pieces(skeleton: np.ndarray, lum: np.ndarray, dt: np.ndarray, direction: fl
     """
     import cv2
 
-    sk = skeleton.astype(np.uint8)
-    neighbours = cv2.filter2D(sk, -1, np.ones((3, 3), np.float32), borderType=cv2.BORDER_CONSTANT) - sk
-    simple = (sk > 0) & (neighbours <= 2)
+    simple = skeleton & (neighbours <= 2)
     _, labels = cv2.connectedComponents(simple.astype(np.uint8), connectivity=8)
     ys, xs = np.nonzero(labels)
     lab = labels[ys, xs]
@@ -353,7 +360,7 @@ def _pieces(skeleton: np.ndarray, lum: np.ndarray, dt: np.ndarray, direction: fl
             whole.append((np.bincount(bins, dark, END_BINS) / counts, np.bincount(bins, wide, END_BINS) / counts))
     out = dict.fromkeys(("curvature", "waviness", "pressure", "pressure_shape", "taper_start", "taper_end"), 0.0)
     out["grain"] = out["whole"] = out["grain_scale"] = 0.0
-    out["long_pieces"] = float(sum(weights) / max(int(sk.sum()), 1))
+    out["long_pieces"] = float(sum(weights) / max(int(skeleton.sum()), 1))
     if not weights:
         return out
 
@@ -485,8 +492,9 @@ def _estimate(sample: Sample, direction: float | None = None) -> tuple[dict[str,
     core = 1.0 - lum[skel] if skel.any() else np.array([0.8])
     main = fams[0] if direction is None else direction
     runs = _runs(ink, main)
-    lone = _lone(ink, skel, main)
-    pieces = _pieces(skel, lum, dt, main, 0.5 * (runs["length_q40"] + runs["length_q90"]))
+    neighbours = _skeleton_neighbours(skel)  # read by both
+    lone = _lone(ink, skel, neighbours, main)
+    pieces = _pieces(skel, neighbours, lum, dt, main, 0.5 * (runs["length_q40"] + runs["length_q90"]))
     return {
         "families": len(fams),
         "angle": fams[0],
