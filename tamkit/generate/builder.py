@@ -154,6 +154,22 @@ class _Levels:
         tables = self.levels, self.sums, self.pyramids, self.scratch, self.totals
         return kernels.draw_finer(stroke, m, self.buffer, *tables, deposit, deposit_at)
 
+    def draw_run(
+        self, cands: np.ndarray, picks: list[int], m: int, target: float, tol: float, limit: int, papers, keep: bool
+    ) -> tuple[int, bool, list[tuple[np.ndarray, np.ndarray]]]:
+        """Accept ``picks`` of ``cands`` in order at level ``m`` (drawn there and into every finer
+        level) while none overshoots ``target``, at most ``limit`` of them (`kernels.draw_run`;
+        ``papers``: every level's paper end to end and where each starts). Returns how many were
+        drawn, whether the last of them brought the level within ``tol``, and with ``keep`` their
+        full-size footprints."""
+        chosen = np.asarray(picks, dtype=np.int64)
+        tables = self.levels, self.sums, self.pyramids, self.scratch, self.totals
+        k, done, index, factor, ends = kernels.draw_run(
+            cands, chosen, m, self.buffer, *tables, *papers, target, tol, limit, keep
+        )
+        footprints = [(index[a:b], factor[a:b]) for a, b in zip(ends[:-1], ends[1:], strict=True)] if keep else []
+        return int(k), bool(done), footprints
+
     def score(self, candidates: np.ndarray, m: int, axis: np.ndarray | None = None) -> np.ndarray:
         """Goodness of candidates drawn at level ``m``: how much tone they would add, per unit length.
 
@@ -308,7 +324,18 @@ class _Builder:
             scores = levels.score(cand, m, self.axis)
             # the best of the round, or its best `batch` (small strokes: a round per stroke is slow)
             chosen = [int(np.argmax(scores))] if batch == 1 else np.argsort(-scores, kind="stable")[:batch].tolist()
-            for pick in chosen:
+            # the picks that land short of the target, drawn in one compiled call; the one that
+            # would overshoot is landed below
+            papers = self.deposit_flat, self.deposit_at
+            keep = self.on_full_size is not None
+            limit = max_strokes - accepted
+            drawn, done, footprints = levels.draw_run(cand, chosen, m, target, tol, limit, papers, keep)
+            self.record(cand[chosen[:drawn]], tone, m, footprints)
+            accepted += drawn
+            if done:
+                break
+            last = False
+            for pick in chosen[drawn:]:
                 best = cand[pick]
                 idx, fac = rasterize(best, size, self.deposit[m])
                 gap = levels.mean(m) - target
@@ -330,6 +357,15 @@ class _Builder:
                     break
             if last:
                 break
+
+    def record(self, strokes: np.ndarray, tone: int, m: int, footprints: list[tuple[np.ndarray, np.ndarray]]) -> None:
+        """Record strokes already drawn (`_Levels.draw_run`) in the stroke table, and hand their
+        full-size ``footprints`` to ``on_full_size``."""
+        rows = strokes.copy()
+        rows[:, _COL["tone"]], rows[:, _COL["level"]] = tone, m
+        self.strokes.extend(rows)
+        for idx, fac in footprints:
+            self.on_full_size(tone, idx, fac)  # type: ignore[misc]
 
     def accept(self, stroke: np.ndarray, tone: int, m: int, levels: _Levels, idx, fac) -> None:
         """Record a stroke and draw it into level ``m`` (already rasterized there) and every finer level."""

@@ -321,6 +321,56 @@ def draw_finer(stroke, m, image, levels, sums, pyramids, scratch, totals, deposi
 
 
 @_jit
+def draw_run(
+    cands, picks, m, image, levels, sums, pyramids, scratch, totals, deposit, deposit_at, target, tol, limit, keep
+):
+    """Accept candidates ``picks`` in order at level ``m``, as the builder accepts a stroke: each
+    rasterized there, drawn into it (`draw`) and into every finer level (`draw_finer`), while it
+    removes no more than the level still lacks of its ``target`` mean, and at most ``limit`` of
+    them. ``levels``, ``pyramids``, ``deposit`` and ``deposit_at`` as for `draw_finer`,
+    ``totals`` each level's sum of reflectance (kept up to date).
+
+    Returns ``(k, done, index, factor, ends)``: the first ``k`` picks were drawn; ``done``: the
+    ``k``-th brought the level within ``tol`` of its target. Otherwise pick ``k`` would overshoot
+    (the caller shortens it to land on the target), or the picks or the ``limit`` ran out. With
+    ``keep``, each drawn stroke's full-size (level 0) footprint, end to end: stroke ``i``'s is
+    ``index[ends[i]:ends[i + 1]]`` (and ``factor``'s); without, those are empty.
+    """
+    offset, size, scales = levels[m, 0], levels[m, 1], levels[m, 2]
+    area = size * size
+    paper = deposit[deposit_at[m] : deposit_at[m + 1]] if len(deposit) > 0 else deposit
+    count = min(len(picks), limit)
+    kept_index = np.empty(0, dtype=np.int64)
+    kept_factor = np.empty(0, dtype=np.float32)
+    ends = np.zeros(count + 1 if keep else 1, dtype=np.int64)
+    for k in range(count):
+        stroke = cands[picks[k]]
+        index, factor, overlaps = rasterize(stroke, size, paper)
+        if overlaps:
+            index, factor = merged(index, factor)
+        if gain(image, offset, area, index, factor) > totals[m] / area - target:
+            return k, False, kept_index, kept_factor, ends[: k + 1]
+        totals[m] -= draw(image, offset, size, index, factor, sums, pyramids[m, :scales], scratch)
+        if m > 0:
+            index, factor = draw_finer(stroke, m, image, levels, sums, pyramids, scratch, totals, deposit, deposit_at)
+        if keep:
+            at, n = ends[k], len(index)
+            if at + n > len(kept_index):  # room for this footprint, doubling
+                room = max(2 * len(kept_index), at + n)
+                grown_index = np.empty(room, dtype=np.int64)
+                grown_factor = np.empty(room, dtype=np.float32)
+                grown_index[:at] = kept_index[:at]
+                grown_factor[:at] = kept_factor[:at]
+                kept_index, kept_factor = grown_index, grown_factor
+            kept_index[at : at + n] = index
+            kept_factor[at : at + n] = factor
+            ends[k + 1] = at + n
+        if totals[m] / area - target <= tol:
+            return k + 1, True, kept_index, kept_factor, ends[: k + 2]
+    return count, False, kept_index, kept_factor, ends
+
+
+@_jit
 def score(cands, t, image, levels, sums, pyramids, scale_weight):
     """Goodness of candidates (see ``tamkit.generate.builder._score``).
 

@@ -226,3 +226,29 @@ def test_strokes_too_wide_for_the_small_levels_leave_them_to_area_averages(seed)
             assert abs(measure_tone(lv.image).L - cfg.ladder[k]) <= 0.5, (k, j)
     # what a given min_stroke_size asks for is kept
     assert TamConfig(size=128, style=style, min_stroke_size=16).min_stroke_size == 16
+
+
+@pytest.mark.parametrize("style", ["charcoal", "stipple", "sketchy"])
+def test_each_full_size_footprint_is_handed_on_in_stroke_table_order(style):
+    # the footprints `on_full_size` gets (the random baseline's input) are the strokes of the
+    # table rasterized at full size on the paper, one per stroke, in order; and watching them
+    # does not change what is built
+    from tamkit.generate.paper import deposit_maps
+    from tamkit.generate.strokes import rasterize
+    from tamkit.generate.styles import STYLES
+
+    cfg = TamConfig(size=64, seed=2, tones=4, style=STYLES[style])
+    seen: list[tuple[int, np.ndarray, np.ndarray]] = []
+    tam = build_tam(cfg, on_full_size=lambda tone, index, factor: seen.append((tone, index.copy(), factor.copy())))
+    plain = build_tam(cfg)
+    np.testing.assert_array_equal(tam.strokes, plain.strokes)
+    for a, b in zip(tam.tones, plain.tones, strict=True):
+        for x, y in zip(a.images, b.images, strict=True):
+            np.testing.assert_array_equal(x, y)
+    paper = deposit_maps(cfg.size, cfg.seed, cfg.style.grain, cfg.style.grain_scale, 1)
+    assert len(seen) == len(tam.strokes)
+    for (tone, index, factor), stroke in zip(seen, tam.strokes, strict=True):
+        assert tone == stroke[COL["tone"]]
+        want_index, want_factor = rasterize(stroke, cfg.size, paper[0] if paper else None)
+        np.testing.assert_array_equal(index, want_index)
+        np.testing.assert_array_equal(factor, want_factor)

@@ -113,16 +113,9 @@ def test_candidates_are_sampled_as_numpy_sampled_them(style, seed, directions, c
     assert got_rng.random() == want_rng.random()  # the same numbers taken from the stream
 
 
-@settings(max_examples=40, deadline=None)
-@given(
-    style=styles,
-    seed=st.integers(0, 2**32 - 1),
-    size=st.sampled_from([16, 32, 64]),
-    grain=st.sampled_from([0.0, 0.7]),
-    scales=st.integers(0, 4),
-)
-def test_drawing_into_the_finer_levels_at_once_draws_as_one_level_at_a_time(style, seed, size, grain, scales):
-    # down to 2 px, where long strokes cover a pixel twice (their footprints are merged)
+def _papered_levels(size: int, seed: int, grain: float, scales: int):
+    """Levels from ``size`` down to 2 px on a paper of ``grain``: their sizes, the paper per
+    level and end to end (with where each starts), and two blank `_Levels` to draw into."""
     from tamkit.generate.paper import deposit_maps
 
     sizes = [size >> j for j in range(size.bit_length() - 1)]
@@ -130,8 +123,27 @@ def test_drawing_into_the_finer_levels_at_once_draws_as_one_level_at_a_time(styl
     paper = deposit_maps(size, seed, grain, 0.8, len(sizes))
     flat = np.concatenate(paper) if paper else np.zeros(0)
     at = np.cumsum([0] + [len(d) for d in paper], dtype=np.int64)
-    at_once = _Levels(np.ones(sum(s * s for s in sizes), dtype=np.float32), offsets, sizes, scales)
-    one_by_one = _Levels(np.ones(sum(s * s for s in sizes), dtype=np.float32), offsets, sizes, scales)
+    blank = [_Levels(np.ones(sum(s * s for s in sizes), dtype=np.float32), offsets, sizes, scales) for _ in range(2)]
+    return sizes, paper, (flat, at), blank
+
+
+#: A style, seed, top size and paper for `_papered_levels`.
+PAPERED = dict(
+    style=styles, seed=st.integers(0, 2**32 - 1), size=st.sampled_from([16, 32, 64]), grain=st.sampled_from([0.0, 0.7])
+)
+
+
+def _assert_same_levels(a: _Levels, b: _Levels) -> None:
+    np.testing.assert_array_equal(a.buffer, b.buffer)
+    np.testing.assert_array_equal(a.sums, b.sums)
+    np.testing.assert_array_equal(a.totals, b.totals)
+
+
+@settings(max_examples=40, deadline=None)
+@given(**PAPERED, scales=st.integers(0, 4))
+def test_drawing_into_the_finer_levels_at_once_draws_as_one_level_at_a_time(style, seed, size, grain, scales):
+    # down to 2 px, where long strokes cover a pixel twice (their footprints are merged)
+    sizes, paper, (flat, at), (at_once, one_by_one) = _papered_levels(size, seed, grain, scales)
     rng = np.random.default_rng(seed)
     for stroke in sample_strokes(rng, style, [0.0, 30.0, 90.0], 10):
         m = int(rng.integers(1, len(sizes)))
@@ -141,6 +153,39 @@ def test_drawing_into_the_finer_levels_at_once_draws_as_one_level_at_a_time(styl
             one_by_one.add(j, want_index, want_factor)
         np.testing.assert_array_equal(index, want_index)
         np.testing.assert_array_equal(factor, want_factor)
-    np.testing.assert_array_equal(at_once.buffer, one_by_one.buffer)
-    np.testing.assert_array_equal(at_once.sums, one_by_one.sums)
-    np.testing.assert_array_equal(at_once.totals, one_by_one.totals)
+    _assert_same_levels(at_once, one_by_one)
+
+
+@settings(max_examples=40, deadline=None)
+@given(**PAPERED, darken=st.floats(0.02, 0.6), limit=st.integers(0, 12))
+def test_a_run_of_picks_is_drawn_as_the_builder_drew_them_one_by_one(style, seed, size, grain, darken, limit):
+    # one compiled call accepts picks while none overshoots the target; the builder did it a
+    # stroke at a time: rasterize at m, stop before one that removes more than the gap, draw it
+    # there and into every finer level, stop once within tol
+    sizes, paper, (flat, at), (run, one_by_one) = _papered_levels(size, seed, grain, 2)
+    rng = np.random.default_rng(seed)
+    m = int(rng.integers(0, len(sizes)))
+    target, tol = 1.0 - darken, 0.4 * darken
+    cands = sample_strokes(rng, style, [0.0, 30.0, 90.0], 12)
+    picks = rng.permutation(len(cands)).tolist()
+    drawn, done, footprints = run.draw_run(cands, picks, m, target, tol, limit, (flat, at), True)
+    want_drawn, want_done, want_footprints = 0, False, []
+    for pick in picks[:limit]:
+        index, factor = rasterize(cands[pick], sizes[m], paper[m] if paper else None)
+        if one_by_one.gain(m, index, factor) > one_by_one.mean(m) - target:
+            break
+        one_by_one.add(m, index, factor)
+        for j in reversed(range(m)):
+            index, factor = rasterize(cands[pick], sizes[j], paper[j] if paper else None)
+            one_by_one.add(j, index, factor)
+        want_drawn += 1
+        want_footprints.append((index, factor))
+        if one_by_one.mean(m) - target <= tol:
+            want_done = True
+            break
+    assert (drawn, done) == (want_drawn, want_done)
+    assert len(footprints) == drawn
+    for (index, factor), (want_index, want_factor) in zip(footprints, want_footprints, strict=True):
+        np.testing.assert_array_equal(index, want_index)
+        np.testing.assert_array_equal(factor, want_factor)
+    _assert_same_levels(run, one_by_one)
