@@ -439,3 +439,25 @@ def build_tam(
     for tone in range(config.tones):
         builder.fill_tone(tone)
     return builder.result()
+
+
+def build_tones(config: TamConfig, last: int) -> list[Tone]:
+    """The tones ``0 .. last`` of `build_tam` (``config``'s), without building the darker ones.
+
+    Tones are filled light to dark, each from the one before, so the darker tones never change
+    these: they are byte for byte the first tones of ``build_tam(config)``, for the work of
+    these alone (what a fit's calibration needs of a sample's tone).
+
+    Examples
+    --------
+    >>> config = TamConfig(size=32, ladder=[90, 70, 50])
+    >>> first = build_tones(config, 1)
+    >>> len(first), (first[1].levels[0].image == build_tam(config).tones[1].levels[0].image).all()
+    (2, np.True_)
+    """
+    if not 0 <= last < config.tones:
+        raise ValueError(f"last must be a tone of the config (0 to {config.tones - 1}), got {last}")
+    builder = _Builder(config, None, None)
+    for tone in range(last + 1):
+        builder.fill_tone(tone)
+    return builder.tones

@@ -914,12 +914,12 @@ def default_tones(samples: list[Sample], seed: int = 0) -> list[tuple[np.ndarray
 
 def _tones_of(config, samples: list[Sample], tones: list[int]) -> list[tuple[np.ndarray, np.ndarray]]:
     from tamkit.colour import srgb_to_linear
-    from tamkit.generate.builder import build_tam
+    from tamkit.generate.builder import build_tones
 
-    tam = build_tam(config)
+    built = build_tones(config, max(tones))  # the tones darker than the samples' are not needed
     n = config.size
     return [
-        (srgb_to_linear(tam.tones[k].levels[0].image / 255.0), s.luminance[:n, :n])
+        (srgb_to_linear(built[k].levels[0].image / 255.0), s.luminance[:n, :n])
         for s, k in zip(samples, tones, strict=True)
     ]
 

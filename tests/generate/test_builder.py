@@ -252,3 +252,20 @@ def test_each_full_size_footprint_is_handed_on_in_stroke_table_order(style):
         want_index, want_factor = rasterize(stroke, cfg.size, paper[0] if paper else None)
         np.testing.assert_array_equal(index, want_index)
         np.testing.assert_array_equal(factor, want_factor)
+
+
+@pytest.mark.parametrize("style", ["pencil", "stipple"])
+def test_the_first_tones_alone_are_the_first_tones_of_the_whole_build(style):
+    from tamkit.generate.builder import build_tones
+    from tamkit.generate.styles import STYLES
+
+    cfg = TamConfig(size=64, seed=3, style=STYLES[style])
+    whole = build_tam(cfg)
+    first = build_tones(cfg, 2)
+    assert len(first) == 3
+    for a, b in zip(first, whole.tones[:3], strict=True):
+        assert a.target_L == b.target_L
+        for x, y in zip(a.images, b.images, strict=True):
+            np.testing.assert_array_equal(x, y)
+    with pytest.raises(ValueError, match="last must be a tone"):
+        build_tones(cfg, cfg.tones)
