@@ -20,7 +20,8 @@ images with code of its own and never sees the parameters:
   distance transform: the ink's area over the skeleton's length is the width, the spread of twice
   the distance at the skeleton the jitter;
   the luminance on the skeleton gives the ink's darkness and its variation (``core_spread``:
-  the variation in code values);
+  the variation in code values); where the skeleton lies on crossings (`_overlapped`), the
+  darkness is calibrated by the whole image's median code value (``median_code``) instead;
 - **bend, waves, tapers, pressure, lean, grain**: the skeleton's simple pieces (`_pieces`): a
   parabola across each (bend, waves); the whole strokes' mean darkness and width profiles, start
   to end, in the frame of the main family's angle in [−90°, 90°) (`_end_readings`); the
@@ -514,6 +515,10 @@ def _estimate(sample: Sample, direction: float | None = None) -> tuple[dict[str,
         "darkness_jitter": float(np.subtract(*np.percentile(core, [75, 25]))) / 2,
         # the same spread in code values, where dark ink's variation shows
         "core_spread": float(np.subtract(*np.percentile(255.0 * linear_to_srgb(1.0 - core), [75, 25]))),
+        # the whole image's median code value: where strokes all cross, the skeleton lies on
+        # overlaps (ink of 0.7 reads 0.98–0.995 there); at the sample's mean tone, darker ink
+        # leaves more paper between strokes and more of the ink near black: the median falls
+        "median_code": float(np.median(code)),
         **pieces,
         # strokes apart enough for their skeleton to follow them (denser ink merges them, and
         # the pieces' bends are then the gaps' shapes): bend and waves are only read from these
@@ -565,6 +570,10 @@ TOLERANCE = {
 #: along each line; in patches the tensor's is mostly the patches' turns. There the segments'
 #: spread is matched: its slope and tolerance, degrees.
 SEGMENT_ANGLE = (1.0, 1.5)
+#: Where the skeleton lies on crossings (`_overlapped`), the ink's darkness is calibrated by the
+#: image's median code value: its code moves about this many times the median's (the pencil's
+#: darkest tone: ink 0.98 → 0.80, codes 40 → 124, moved the median 15 → 35).
+MEDIAN_SLOPE = 4.0
 #: How close the crossing family's share of a generated tone must come to its sample's.
 SHARE_TOLERANCE = 0.05
 #: Rounds of generate, measure, correct after the first guess, and the share of each correction
@@ -591,7 +600,7 @@ def calibration_seeds(size: int) -> int:
     return max(1, min(CALIBRATION_SEEDS, round(CALIBRATION_PIXELS / (size * size))))
 
 
-_AVERAGED = frozenset(CALIBRATION) | {"core_spread", "angle_spread"}
+_AVERAGED = frozenset(CALIBRATION) | {"core_spread", "angle_spread", "median_code"}
 
 
 def _ink_code(darkness: float) -> float:
@@ -632,6 +641,21 @@ def _reading(key: str, sample: dict[str, float]) -> str:
     return key
 
 
+def _overlapped(sample: dict[str, float]) -> bool:
+    """Whether a sample's skeleton lies mostly on crossings (under `LONG_PIECES` of it in long
+    simple pieces): the darkness read on it is then the overlaps', not a stroke's."""
+    return sample["long_pieces"] < LONG_PIECES
+
+
+def _ink_code_missed(sample: dict[str, float], result: dict[str, float]) -> float:
+    """The code value a generated tone's ink missed its sample's by (sample less result): read
+    on the skeleton, or where it lies on crossings (`_overlapped`) from the images' median code
+    values (`MEDIAN_SLOPE`)."""
+    if _overlapped(sample):
+        return MEDIAN_SLOPE * (sample["median_code"] - result["median_code"])
+    return _ink_code(sample["darkness"]) - _ink_code(result["darkness"])
+
+
 def _angle_reading(sample: dict[str, float]) -> tuple[str, float, float]:
     """What the angle spread is calibrated by: the reading's key, its slope and its tolerance —
     the structure tensor's spread (``angle_spread``) where strokes merge, else the segments'
@@ -661,7 +685,7 @@ def mismatch(sample: dict[str, float], result: dict[str, float]) -> float:
             reading = _reading(key, sample)
             d = math.log(max(result[reading], 1e-6) / max(sample[reading], 1e-6))
         elif CALIBRATION[key][0] == "code":
-            d = _ink_code(result[key]) - _ink_code(sample[key])
+            d = -_ink_code_missed(sample, result)
         elif CALIBRATION[key][0] == "spread":
             d = result["core_spread"] - sample["core_spread"]
         else:
@@ -731,7 +755,7 @@ def corrected(style: StrokeStyle, sample: dict[str, float], result: dict[str, fl
             step = DAMPING * slope * (sample["core_spread"] - result["core_spread"]) / slope_codes
             v += min(max(step, -limit), limit)
         elif how == "code":  # dark ink's differences show in code values, not in luminance
-            step = min(max(DAMPING * slope * (_ink_code(sample[key]) - _ink_code(result[key])), -limit), limit)
+            step = min(max(DAMPING * slope * _ink_code_missed(sample, result), -limit), limit)
             v = 1.0 - float(srgb_to_linear(min(max(_ink_code(v) + step, 0.0), 255.0) / 255.0))
         else:
             v += min(max(DAMPING * slope * (sample[key] - result[key]), -limit), limit)

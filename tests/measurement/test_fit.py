@@ -264,6 +264,18 @@ def test_the_calibration_recovers_the_ink_darkness(darkness):
     assert abs(fitted.darkness - darkness) < 0.03
 
 
+@pytest.mark.parametrize("tone, within", [(4, 0.08), (5, 0.15)])
+def test_the_ink_darkness_of_a_tone_whose_strokes_all_cross_is_fitted_by_its_code_values(tone, within):
+    # on a dense crossed tone the skeleton lies on overlaps: ink of 0.7 reads 0.98 and 0.995 on
+    # tones 4 and 5, and calibrating its code value fitted 0.85 and 0.96; the image's median code
+    # value is matched instead: 0.75 and 0.82 (the lengths such tones are fitted still differ
+    # from the drawn ones, and the darkness makes up for some of it)
+    sample = _generated(tone, style=StrokeStyle(darkness=0.7, darkness_jitter=0.05))
+    fit = fit_samples([sample])
+    assert fit.estimates[0]["darkness"] > 0.95
+    assert abs(fit.style.darkness - 0.7) < within
+
+
 def test_a_drawn_set_fits_per_tone_styles_and_its_crossing_tone(run_cli, tmp_path):
     # a set drawn with thin ink in its light tones and wide strokes, crossed, in its dark ones; its
     # darkest tone adds crossing strokes almost only
