@@ -324,16 +324,18 @@ class _Builder:
             scores = levels.score(cand, m, self.axis)
             # the best of the round, or its best `batch` (small strokes: a round per stroke is slow)
             chosen = [int(np.argmax(scores))] if batch == 1 else np.argsort(-scores, kind="stable")[:batch].tolist()
-            # the picks that land short of the target, drawn in one compiled call; the one that
-            # would overshoot is landed below
-            papers = self.deposit_flat, self.deposit_at
-            keep = self.on_full_size is not None
-            limit = max_strokes - accepted
-            drawn, done, footprints = levels.draw_run(cand, chosen, m, target, tol, limit, papers, keep)
-            self.record(cand[chosen[:drawn]], tone, m, footprints)
-            accepted += drawn
-            if done:
-                break
+            drawn = 0
+            if batch > 1:
+                # the picks that land short of the target, drawn in one compiled call (one pick
+                # a round is quicker drawn below: the call's overhead is more than it saves)
+                papers = self.deposit_flat, self.deposit_at
+                keep = self.on_full_size is not None
+                limit = max_strokes - accepted
+                drawn, done, footprints = levels.draw_run(cand, chosen, m, target, tol, limit, papers, keep)
+                self.record(cand[chosen[:drawn]], tone, m, footprints)
+                accepted += drawn
+                if done:
+                    break
             last = False
             for pick in chosen[drawn:]:
                 best = cand[pick]
