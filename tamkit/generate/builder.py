@@ -454,8 +454,8 @@ def build_tones(config: TamConfig, last: int) -> list[Tone]:
     --------
     >>> config = TamConfig(size=32, ladder=[90, 70, 50])
     >>> first = build_tones(config, 1)
-    >>> len(first), (first[1].levels[0].image == build_tam(config).tones[1].levels[0].image).all()
-    (2, np.True_)
+    >>> len(first), bool((first[1].levels[0].image == build_tam(config).tones[1].levels[0].image).all())
+    (2, True)
     """
     if not 0 <= last < config.tones:
         raise ValueError(f"last must be a tone of the config (0 to {config.tones - 1}), got {last}")
