@@ -155,7 +155,15 @@ class _Levels:
         return kernels.draw_finer(stroke, m, self.buffer, *tables, deposit, deposit_at)
 
     def draw_run(
-        self, cands: np.ndarray, picks: list[int], m: int, target: float, tol: float, limit: int, papers, keep: bool
+        self,
+        cands: np.ndarray,
+        picks: list[int],
+        m: int,
+        target: float,
+        tol: float,
+        limit: int,
+        papers: tuple[np.ndarray, np.ndarray],
+        keep: bool,
     ) -> tuple[int, bool, list[tuple[np.ndarray, np.ndarray]]]:
         """Accept ``picks`` of ``cands`` in order at level ``m`` (drawn there and into every finer
         level) while none overshoots ``target``, at most ``limit`` of them (`kernels.draw_run`;

@@ -572,7 +572,8 @@ TOLERANCE = {
 SEGMENT_ANGLE = (1.0, 1.5)
 #: Where the skeleton lies on crossings (`_overlapped`), the ink's darkness is calibrated by the
 #: image's median code value: its code moves about this many times the median's (the pencil's
-#: darkest tone: ink 0.98 → 0.80, codes 40 → 124, moved the median 15 → 35).
+#: darkest tone, drawn with ink of 0.80, code 124, has a median of 35; fitted with ink of 0.98,
+#: code 40, its tone had 15).
 MEDIAN_SLOPE = 4.0
 #: How close the crossing family's share of a generated tone must come to its sample's.
 SHARE_TOLERANCE = 0.05
