@@ -378,15 +378,12 @@ class _Builder:
             self.on_full_size(tone, idx, fac)  # type: ignore[misc]
 
     def accept(self, stroke: np.ndarray, tone: int, m: int, levels: _Levels, idx, fac) -> None:
-        """Record a stroke and draw it into level ``m`` (already rasterized there) and every finer level."""
-        stroke = stroke.copy()
-        stroke[_COL["tone"]], stroke[_COL["level"]] = tone, m
-        self.strokes.append(stroke)
+        """Draw a stroke into level ``m`` (already rasterized there) and every finer level, and record it."""
         levels.add(m, idx, fac)
         if m > 0:
             idx, fac = levels.add_finer(stroke, m, self.deposit_flat, self.deposit_at)
-        if self.on_full_size is not None:
-            self.on_full_size(tone, idx, fac)  # level 0's footprint: the last one drawn
+        # level 0's footprint: the last one drawn
+        self.record(stroke[None, :], tone, m, [(idx, fac)] if self.on_full_size is not None else [])
 
     def _tone_levels(self, tone: int) -> list[Level]:
         """The finished tone's levels as 8-bit images; levels without strokes are area averages."""
